@@ -27,6 +27,26 @@ find_package(BLAS REQUIRED)
 find_package(LAPACK REQUIRED)
 find_library(LAPACKE_LIBRARY NAMES lapacke REQUIRED)
 
+# OpenBLAS threaded with OpenMP (Debian's libopenblas-openmp-dev, which scripts/setup.sh
+# installs): the assembly's OpenMP team and the LU's threads are then one pool, as OpenBLAS's
+# own documentation advises for OpenMP programs. With the pthread build (Debian's default
+# alternative) the two pools busy-wait against each other: at 1000 panels on 2 threads the LU
+# ran 12 % slower than zgetrf alone and the next frequency's assembly up to 1.8 × slower
+# (docs/performance_bem.md). Both builds have the soname libopenblas.so.0, so the choice is
+# made at run time by the search path: the OpenMP build's directory goes into DT_RPATH (not
+# RUNPATH, which would not apply to liblapacke's own libblas/liblapack dependencies).
+set(ABREAST_OPENBLAS_OPENMP_DIR /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/openblas-openmp)
+if(EXISTS ${ABREAST_OPENBLAS_OPENMP_DIR}/libopenblas.so.0)
+  set(CMAKE_BUILD_RPATH ${ABREAST_OPENBLAS_OPENMP_DIR})
+  set(CMAKE_INSTALL_RPATH ${ABREAST_OPENBLAS_OPENMP_DIR})
+  add_link_options(LINKER:--disable-new-dtags)
+  message(STATUS "OpenBLAS: the OpenMP build in ${ABREAST_OPENBLAS_OPENMP_DIR}")
+else()
+  message(WARNING "OpenBLAS: no OpenMP build in ${ABREAST_OPENBLAS_OPENMP_DIR} "
+                  "(apt-get install libopenblas-openmp-dev); the default build's threads will "
+                  "compete with the assembly's OpenMP threads")
+endif()
+
 set(ABREAST_WARNINGS -Wall -Wextra)
 
 # One static library per physical concept (ARCHITECTURE.md); each globs its own folder so

@@ -248,4 +248,13 @@ BENCHMARK(BM_HemisphereSymmetric)
 BENCHMARK(BM_HemisphereDirect)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
 BENCHMARK(BM_TwoBarges)->ArgsProduct({{1, 2}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->ReportAggregatesOnly(true)->UseRealTime();
 
-BENCHMARK_MAIN();
+// BENCHMARK_MAIN with the OpenBLAS threading in the context (the pthread build competes with
+// the assembly's OpenMP threads: CMakeLists.txt selects the OpenMP build).
+int main(int argc, char** argv) {
+  benchmark::AddCustomContext("openblas_threading", bem::blas_threading());
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -2,7 +2,8 @@
 // ω = 3 rad/s, symmetry off: the unit of the issue-3 instruction counts. Run under callgrind,
 //   valgrind --tool=callgrind --toggle-collect='*fill_pair_symmetric*' build/count_assembly 1000
 // (the table build is outside the collected region; two assemblies, divide by 2); prints the
-// panel count and wall times.
+// panel count and wall times. A second argument repeats the fill that many times (for perf:
+//   perf record -g build/count_assembly 1000 30).
 // Not a benchmark of record (bench_bem BM_FrequencyFull is), a load-independent profile.
 #include <chrono>
 #include <cmath>
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
   const int n = set.size();
   // Twice: the first fill also pays the page faults of fresh memory (≈ 15 µs per 4 KB page
   // on the benchmark VM, 0.1 s at 1000 panels); a frequency sweep reuses the matrices.
-  for (int pass = 0; pass < 2; ++pass) {
+  const int passes = argc > 2 ? std::atoi(argv[2]) : 2;
+  for (int pass = 0; pass < passes; ++pass) {
     const auto t0 = std::chrono::steady_clock::now();
     bem::fill_pair_symmetric<double>(set, g, false, n, n, n, s, dn);
     const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -12,7 +12,7 @@ BUILD=${1:-build}
 WHAT=${2:-all}
 OUT=out/bench
 mkdir -p "$OUT"
-{ date -u; uptime; lscpu | head -15; } > "$OUT/machine.txt"
+{ date -u; uptime; lscpu | head -15; ldd "$BUILD/bench_bem" | grep -E 'openblas|lapack'; } > "$OUT/machine.txt"
 if [ "$WHAT" = frequency ]; then
   "$BUILD/bench_green" --benchmark_filter='evaluate' --benchmark_repetitions=5 \
     --benchmark_report_aggregates_only=true --benchmark_out="$OUT/bench_green_evaluate.json" \

@@ -11,6 +11,7 @@
 extern "C" {
 // OpenBLAS extensions (declared in its cblas.h on most builds; repeated for safety).
 void openblas_set_num_threads(int num_threads);
+int openblas_get_parallel(void);
 int openblas_get_num_threads(void);
 }
 
@@ -114,5 +115,13 @@ void matmul<float>(const CMatrix<float>& a, const CMatrix<float>& b, CMatrix<flo
 
 void set_blas_threads(int n) { openblas_set_num_threads(n); }
 int blas_threads() { return openblas_get_num_threads(); }
+const char* blas_threading() {
+  switch (openblas_get_parallel()) {
+    case 0: return "sequential";
+    case 1: return "pthreads";
+    case 2: return "openmp";
+    default: return "unknown";
+  }
+}
 
 }  // namespace abreast::bem

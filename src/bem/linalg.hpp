@@ -36,5 +36,8 @@ void matmul(const CMatrix<T>& a, const CMatrix<T>& b, CMatrix<T>& c);
 /// Number of OpenBLAS threads (for benchmarks; the assembly uses OpenMP separately).
 void set_blas_threads(int n);
 int blas_threads();
+/// How the OpenBLAS loaded at run time is threaded: "openmp" (the build CMakeLists.txt
+/// selects), "pthreads" (Debian's default alternative) or "sequential".
+const char* blas_threading();
 
 }  // namespace abreast::bem
