@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <numbers>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -33,7 +34,7 @@ constexpr int kPairTile = 32;
 
 // Beyond this distance (× the larger radius) both entries of a pair use the one-point
 // Rankine rule for the panel and its image (the outermost tier of influence.hpp).
-constexpr double kOnePointTier = std::max(kOnePointRatio, green::kRankineFarRatio);
+constexpr double kOnePointTier = kOnePointRatio;
 
 constexpr double kInv4Pi = 0.25 / std::numbers::pi;
 
@@ -145,10 +146,10 @@ void entry_pair(const Context& c, const Out<T>& out, int i, int j, const green::
 
 // Panel data of the one-point pairs in arrays (struct of arrays) for the vector lanes below.
 struct PanelArrays {
-  std::vector<double> x, y, z, nx, ny, nz, mx, my, mz, area;
+  std::vector<double> x, y, z, nx, ny, nz, mx, my, mz, area, radius;
   explicit PanelArrays(const PanelSet& set) {
     const std::size_t n = set.panels.size();
-    for (auto* v : {&x, &y, &z, &nx, &ny, &nz, &mx, &my, &mz, &area}) v->resize(n);
+    for (auto* v : {&x, &y, &z, &nx, &ny, &nz, &mx, &my, &mz, &area, &radius}) v->resize(n);
     for (std::size_t k = 0; k < n; ++k) {
       const green::FlatPanel& p = set.panels[k];
       x[k] = p.centroid.x();
@@ -161,15 +162,19 @@ struct PanelArrays {
       my[k] = set.images[k].normal.y();
       mz[k] = set.images[k].normal.z();
       area[k] = p.area;
+      radius[k] = p.radius;
     }
   }
 };
 
-// The two entries of n pairs (rows[k], j) beyond the Rankine tiers (one-point rule both ways),
-// in SoA results: what entry_pair() computes in that case, with the same formulas.
+// The two entries of the pairs (i0 + k, j), k < n, by the one-point rule both ways, in SoA
+// results (what entry_pair() computes for such a pair, with the same formulas), and per group
+// of 4 the lanes whose pair lies within the one-point tier (bit l: pair i0 + 4g + l is near;
+// its entries are then recomputed by entry_pair()).
 struct FarResults {
   double s_ij_re[kPairTile], s_ij_im[kPairTile], d_ij_re[kPairTile], d_ij_im[kPairTile];
   double s_ji_re[kPairTile], s_ji_im[kPairTile], d_ji_re[kPairTile], d_ji_im[kPairTile];
+  int near_mask[kPairTile / 4];
 };
 
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -178,31 +183,25 @@ bool cpu_has_avx2_fma() {
   return yes;
 }
 
-// v[r[0]], …, v[r[3]] in four lanes (scalar loads, not a gather instruction: they also keep
-// callgrind's instruction counts comparable).
-__attribute__((target("avx2,fma"), always_inline)) inline __m256d lanes(const double* v, const int* r) {
-  return _mm256_setr_pd(v[r[0]], v[r[1]], v[r[2]], v[r[3]]);
-}
-
-// Groups of 4 pairs in AVX2/FMA lanes (n a multiple of 4); see entry_pair() for the formulas.
-__attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, const Context& c, int j, int n,
-                                                         const int* rows, const green::WaveGradient* w,
-                                                         FarResults& res) {
+// Groups of 4 consecutive rows in AVX2/FMA lanes (n a multiple of 4); see entry_pair() for the
+// formulas. w[k] is the wave part of pair (i0 + k, j).
+__attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, const Context& c, int i0, int j, int n,
+                                                         const green::WaveGradient* w, FarResults& res) {
   const __m256d k4 = _mm256_set1_pd(kInv4Pi), sgn = _mm256_set1_pd(c.g.image_sign);
   const std::size_t uj = std::size_t(j);
   const __m256d cjx = _mm256_set1_pd(pa.x[uj]), cjy = _mm256_set1_pd(pa.y[uj]), cjz = _mm256_set1_pd(pa.z[uj]);
   const __m256d njx = _mm256_set1_pd(pa.nx[uj]), njy = _mm256_set1_pd(pa.ny[uj]), njz = _mm256_set1_pd(pa.nz[uj]);
   const __m256d mjx = _mm256_set1_pd(pa.mx[uj]), mjy = _mm256_set1_pd(pa.my[uj]), mjz = _mm256_set1_pd(pa.mz[uj]);
-  const __m256d Aj = _mm256_set1_pd(pa.area[uj]);
-  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d Aj = _mm256_set1_pd(pa.area[uj]), rj = _mm256_set1_pd(pa.radius[uj]);
+  const __m256d one = _mm256_set1_pd(1.0), ratio = _mm256_set1_pd(kOnePointTier);
   static_assert(sizeof(green::WaveGradient) == 6 * sizeof(double));
   for (int k = 0; k < n; k += 4) {
-    const int* r = rows + k;
-    const __m256d cix = lanes(pa.x.data(), r), ciy = lanes(pa.y.data(), r);
-    const __m256d ciz = lanes(pa.z.data(), r);
-    const __m256d nix = lanes(pa.nx.data(), r), niy = lanes(pa.ny.data(), r);
-    const __m256d niz = lanes(pa.nz.data(), r);
-    const __m256d Ai = lanes(pa.area.data(), r);
+    const std::size_t i = std::size_t(i0 + k);
+    const __m256d cix = _mm256_loadu_pd(&pa.x[i]), ciy = _mm256_loadu_pd(&pa.y[i]);
+    const __m256d ciz = _mm256_loadu_pd(&pa.z[i]);
+    const __m256d nix = _mm256_loadu_pd(&pa.nx[i]), niy = _mm256_loadu_pd(&pa.ny[i]);
+    const __m256d niz = _mm256_loadu_pd(&pa.nz[i]);
+    const __m256d Ai = _mm256_loadu_pd(&pa.area[i]);
     const double* wk = reinterpret_cast<const double*>(w + k);
     const __m256d v_re = _mm256_setr_pd(wk[0], wk[6 + 0], wk[12 + 0], wk[18 + 0]), v_im = _mm256_setr_pd(wk[1], wk[6 + 1], wk[12 + 1], wk[18 + 1]);
     const __m256d h_re = _mm256_setr_pd(wk[2], wk[6 + 2], wk[12 + 2], wk[18 + 2]), h_im = _mm256_setr_pd(wk[3], wk[6 + 3], wk[12 + 3], wk[18 + 3]);
@@ -211,8 +210,14 @@ __attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, c
     const __m256d dx = _mm256_sub_pd(cix, cjx), dy = _mm256_sub_pd(ciy, cjy);
     const __m256d dz = _mm256_sub_pd(ciz, cjz), dz1 = _mm256_add_pd(ciz, cjz);
     const __m256d R2 = _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx));
-    const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_fmadd_pd(dz, dz, R2)));
-    const __m256d inv1 = _mm256_div_pd(one, _mm256_sqrt_pd(_mm256_fmadd_pd(dz1, dz1, R2)));
+    const __m256d d2 = _mm256_fmadd_pd(dz, dz, R2), d12 = _mm256_fmadd_pd(dz1, dz1, R2);
+    // Near: within the tier (× the larger radius) of the panel or of its image.
+    const __m256d tier = _mm256_mul_pd(ratio, _mm256_max_pd(rj, _mm256_loadu_pd(&pa.radius[i])));
+    const __m256d tier2 = _mm256_mul_pd(tier, tier);
+    res.near_mask[k / 4] = _mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(d2, tier2, _CMP_LE_OQ),
+                                                           _mm256_cmp_pd(d12, tier2, _CMP_LE_OQ)));
+    const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(d2));
+    const __m256d inv1 = _mm256_div_pd(one, _mm256_sqrt_pd(d12));
     const __m256d i3 = _mm256_mul_pd(_mm256_mul_pd(inv, inv), inv), i13 = _mm256_mul_pd(_mm256_mul_pd(inv1, inv1), inv1);
     const __m256d sum = _mm256_fmadd_pd(sgn, inv1, inv);
     const __m256d mk = _mm256_sub_pd(_mm256_setzero_pd(), k4);
@@ -229,8 +234,8 @@ __attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, c
     const __m256d mnjx = _mm256_sub_pd(zero, njx), mnjy = _mm256_sub_pd(zero, njy);
     __m256d dn_ij, dn_ji, wij_re, wij_im, wji_re, wji_im;
     if (c.direct) {
-      const __m256d mix = lanes(pa.mx.data(), r), miy = lanes(pa.my.data(), r);
-      const __m256d miz = lanes(pa.mz.data(), r);
+      const __m256d mix = _mm256_loadu_pd(&pa.mx[i]), miy = _mm256_loadu_pd(&pa.my[i]);
+      const __m256d miz = _mm256_loadu_pd(&pa.mz[i]);
       const __m256d nju = _mm256_fmadd_pd(njz, uz, _mm256_fmadd_pd(njy, uy, _mm256_mul_pd(njx, ux)));
       const __m256d mjv = _mm256_fmadd_pd(mjz, vz, _mm256_fmadd_pd(mjy, vy, _mm256_mul_pd(mjx, vx)));
       dn_ij = _mm256_mul_pd(_mm256_mul_pd(mk, Aj), _mm256_fmadd_pd(sgn, mjv, nju));
@@ -260,6 +265,47 @@ __attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, c
   }
 #undef ABREAST_DOT_H
 }
+
+// Column-major complex<double> stores of 4 lanes (re, im): to the 4 consecutive entries at
+// `col` (one column, 2 × 256 bits) and to the entries at row[0], row[ld], row[2 ld], row[3 ld]
+// (one row, 4 × 128 bits).
+__attribute__((target("avx2,fma"), always_inline)) inline void store_column4(std::complex<double>* col, __m256d re,
+                                                                             __m256d im) {
+  const __m256d lo = _mm256_unpacklo_pd(re, im), hi = _mm256_unpackhi_pd(re, im);  // (0, 2), (1, 3)
+  _mm256_storeu_pd(reinterpret_cast<double*>(col), _mm256_permute2f128_pd(lo, hi, 0x20));
+  _mm256_storeu_pd(reinterpret_cast<double*>(col + 2), _mm256_permute2f128_pd(lo, hi, 0x31));
+}
+__attribute__((target("avx2,fma"), always_inline)) inline void store_row4(std::complex<double>* row, std::ptrdiff_t ld,
+                                                                          __m256d re, __m256d im) {
+  const __m256d lo = _mm256_unpacklo_pd(re, im), hi = _mm256_unpackhi_pd(re, im);
+  _mm_storeu_pd(reinterpret_cast<double*>(row), _mm256_castpd256_pd128(lo));
+  _mm_storeu_pd(reinterpret_cast<double*>(row + ld), _mm256_castpd256_pd128(hi));
+  _mm_storeu_pd(reinterpret_cast<double*>(row + 2 * ld), _mm256_extractf128_pd(lo, 1));
+  _mm_storeu_pd(reinterpret_cast<double*>(row + 3 * ld), _mm256_extractf128_pd(hi, 1));
+}
+
+// The far results of rows i0 … i0 + n − 1 of column j into (i, j) and (j, i) of both matrices.
+template <class T>
+__attribute__((target("avx2,fma"))) void store_far(const FarResults& far, const Out<T>& out, int i0, int j, int n) {
+  if constexpr (std::is_same_v<T, double>) {
+    const std::ptrdiff_t ld = out.single.rows();  // both matrices are n_rows × n_cols
+    std::complex<double>* s_col = &out.single(i0, j);
+    std::complex<double>* d_col = &out.dn(i0, j);
+    std::complex<double>* s_row = &out.single(j, i0);
+    std::complex<double>* d_row = &out.dn(j, i0);
+    for (int k = 0; k < n; k += 4) {
+      store_column4(s_col + k, _mm256_loadu_pd(far.s_ij_re + k), _mm256_loadu_pd(far.s_ij_im + k));
+      store_column4(d_col + k, _mm256_loadu_pd(far.d_ij_re + k), _mm256_loadu_pd(far.d_ij_im + k));
+      store_row4(s_row + k * ld, ld, _mm256_loadu_pd(far.s_ji_re + k), _mm256_loadu_pd(far.s_ji_im + k));
+      store_row4(d_row + k * ld, ld, _mm256_loadu_pd(far.d_ji_re + k), _mm256_loadu_pd(far.d_ji_im + k));
+    }
+  } else {
+    for (int k = 0; k < n; ++k) {
+      out.put(i0 + k, j, {far.s_ij_re[k], far.s_ij_im[k]}, {far.d_ij_re[k], far.d_ij_im[k]});
+      out.put(j, i0 + k, {far.s_ji_re[k], far.s_ji_im[k]}, {far.d_ji_re[k], far.d_ji_im[k]});
+    }
+  }
+}
 #else
 bool cpu_has_avx2_fma() { return false; }
 #endif
@@ -287,6 +333,16 @@ void fill_pair_symmetric(const PanelSet& set, const GreenSetup& g, bool direct, 
   // The one-point pairs in AVX2/FMA lanes when the CPU has them (checked at run time).
   const bool vector_lanes = cpu_has_avx2_fma();
   const PanelArrays arrays(set);
+  // The pairs (i, j) within the one-point tier (and the rows left over from the groups of 4):
+  // by entry_pair(), or both entries by the per-entry kernel for a close lid pair (polar wave rule).
+  const auto near_pair = [&](int i, int j, const green::WaveGradient& w) {
+    if (close_lid_pair(c, i, j)) {
+      entry_generic(c, out, i, j);
+      entry_generic(c, out, j, i);
+    } else {
+      entry_pair(c, out, i, j, w);
+    }
+  };
 #pragma omp parallel
   {
     FarResults far;
@@ -295,56 +351,35 @@ void fill_pair_symmetric(const PanelSet& set, const GreenSetup& g, bool direct, 
       const int I = tiles[std::size_t(t)].first, J = tiles[std::size_t(t)].second;
       const int i0 = I * kPairTile, i1 = std::min(n_cols, i0 + kPairTile);
       const int j0 = J * kPairTile, j1 = std::min(n_cols, j0 + kPairTile);
-      // Per column: the wave parts of the column's pairs in one batch (vector lanes), then
-      // the entries.
-      // rows[0, n_far): pairs beyond the Rankine tiers, a multiple of 4 of them when the
-      // vector lanes are used; rows[n_far, n): the others (exact Rankine near field).
-      int rows[kPairTile], near_rows[kPairTile];
+      // Per column j: the wave parts of the rows i0 … i_end − 1 in one batch (vector lanes);
+      // then groups of 4 rows in lanes by the one-point rule, stored, and the near pairs among
+      // them (and the rows left over) recomputed by the near rule.
       double wdx[kPairTile], wdy[kPairTile], wzs[kPairTile];
       green::WaveGradient wave[kPairTile];
       for (int j = j0; j < j1; ++j) {
         const int i_end = I == J ? j : i1;
-        const green::FlatPanel& pj = set.panels[std::size_t(j)];
-        const Eigen::Vector3d& cj = pj.centroid;
-        int n_far = 0, n_near = 0;
-        for (int i = i0; i < i_end; ++i) {
-          if (close_lid_pair(c, i, j)) {
-            // One of the two entries (or both) needs the polar wave rule.
-            entry_generic(c, out, i, j);
-            entry_generic(c, out, j, i);
-            continue;
-          }
-          const green::FlatPanel& pi = set.panels[std::size_t(i)];
-          const Eigen::Vector3d& ci = pi.centroid;
-          const double dx = ci.x() - cj.x(), dy = ci.y() - cj.y(), dz = ci.z() - cj.z(), dz1 = ci.z() + cj.z();
-          const double R2 = dx * dx + dy * dy;
-          const double tier = kOnePointTier * std::max(pi.radius, pj.radius);
-          if (vector_lanes && R2 + dz * dz > tier * tier && R2 + dz1 * dz1 > tier * tier)
-            rows[n_far++] = i;
-          else
-            near_rows[n_near++] = i;
-        }
-        // Far rows beyond a multiple of 4 go with the near ones (entry_pair handles both).
-        while (n_far % 4 != 0) near_rows[n_near++] = rows[--n_far];
-        const int n = n_far + n_near;
-        std::copy_n(near_rows, n_near, rows + n_far);
+        const int n = i_end - i0;
+        const Eigen::Vector3d& cj = set.panels[std::size_t(j)].centroid;
         for (int k = 0; k < n; ++k) {
-          const Eigen::Vector3d& ci = set.panels[std::size_t(rows[k])].centroid;
+          const Eigen::Vector3d& ci = set.panels[std::size_t(i0 + k)].centroid;
           wdx[k] = ci.x() - cj.x();
           wdy[k] = ci.y() - cj.y();
           wzs[k] = std::min(ci.z() + cj.z(), 0.0);
         }
         g.wave->evaluate_wave_batch(n, wdx, wdy, wzs, g.nu, wave);
+        const int n4 = vector_lanes ? n - n % 4 : 0;
 #if defined(__x86_64__) && defined(__GNUC__)
-        if (n_far > 0) {
-          far_pairs_avx2(arrays, c, j, n_far, rows, wave, far);
-          for (int k = 0; k < n_far; ++k) {
-            out.put(rows[k], j, {far.s_ij_re[k], far.s_ij_im[k]}, {far.d_ij_re[k], far.d_ij_im[k]});
-            out.put(j, rows[k], {far.s_ji_re[k], far.s_ji_im[k]}, {far.d_ji_re[k], far.d_ji_im[k]});
-          }
+        if (n4 > 0) {
+          far_pairs_avx2(arrays, c, i0, j, n4, wave, far);
+          store_far<T>(far, out, i0, j, n4);
+          for (int k = 0; k < n4; k += 4)
+            for (int mask = far.near_mask[k / 4]; mask != 0; mask &= mask - 1) {
+              const int l = k + __builtin_ctz(unsigned(mask));
+              near_pair(i0 + l, j, wave[l]);
+            }
         }
 #endif
-        for (int k = n_far; k < n; ++k) entry_pair(c, out, rows[k], j, wave[k]);
+        for (int k = n4; k < n; ++k) near_pair(i0 + k, j, wave[k]);
         if (I == J) entry_generic(c, out, j, j);
       }
     }

@@ -36,17 +36,23 @@
 namespace abreast::bem {
 
 /// Rankine quadrature tiers (distance |x − c| in panel radii): exact (Hess & Smith) up to
-/// green::kRankineFarRatio = 7, green's few-point rule up to kOnePointRatio, the one-point
-/// (centroid) rule beyond. Set equal to 7, the few-point tier is empty: exact near, one-point
-/// far (as NEMOH and Capytaine do). Measured on the 1408-panel hemisphere against a 14-radii
-/// few-point tier: A and B change by at most 4e-4 of μ, λ (K = 0.1…3), the assembly is 10 %
-/// (finite ω) to 30 % (ω = ∞) faster.
+/// kExactRatio, green's few-point rule (2 × 2 Gauss points, 3 on a triangle) up to
+/// kOnePointRatio, the one-point (centroid) rule beyond (as NEMOH and Capytaine do beyond 7
+/// radii). Worst-direction errors of value and gradient relative to the exact integral
+/// (tests/bem/test_bem_assembly.cpp, RankineTiers): few-point 4.4e-4 (square), 7.0e-4
+/// (skew quad), 1.05e-3 (3:1 rectangle), 6.2e-4 (triangle) at 4.3 radii, against the
+/// one-point rule's 0.6-1.7 % at 7 radii that every farther pair already carries.
+/// No tier boundary may coincide with a centroid distance of a regular square grid,
+/// d²/radius² = 2(m² + n²): there mirror-image pairs (whose radii differ in the last bit)
+/// would fall in different tiers and break the symmetry of the problem (4 radii = the (2, 2)
+/// neighbour did). 4.3² = 18.49 lies between 2·9 and 2·10, 7² = 49 between 2·20 and 2·25.
+inline constexpr double kExactRatio = 4.3;
 inline constexpr double kOnePointRatio = 7.0;
 
 /// ∫ dS/|x − ξ| over panel p by the tier its distance falls in.
 inline green::RankineIntegral rankine_tiered(const Eigen::Vector3d& x, const green::FlatPanel& p) {
   const double d2 = (x - p.centroid).squaredNorm();
-  const double near = green::kRankineFarRatio * p.radius;
+  const double near = kExactRatio * p.radius;
   if (d2 <= near * near) return green::rankine_panel_exact(x, p);
   const double far = kOnePointRatio * p.radius;
   if (d2 <= far * far) return green::rankine_panel_far(x, p);

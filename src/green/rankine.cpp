@@ -38,7 +38,51 @@ FlatPanel make_flat_panel(const Vector3d* v, int n) {
   p.normal = cross / norm;
   p.area = 0.5 * norm;
   for (int i = 0; i < n; ++i) p.radius = std::max(p.radius, (v[i] - p.centroid).norm());
+  finish_flat_panel(p);
   return p;
+}
+
+void finish_flat_panel(FlatPanel& panel) {
+  const int n = panel.n_vertices;
+  const Vector3d& nrm = panel.normal;
+  const Vector3d& c = panel.centroid;
+  auto& p = panel.plane_vertices;
+  for (int i = 0; i < n; ++i) p[i] = panel.vertices[i] - (panel.vertices[i] - c).dot(nrm) * nrm;
+  for (int i = 0; i < n; ++i) {
+    const Vector3d e = p[(i + 1) % n] - p[i];
+    const double s = e.norm();
+    panel.edge_lengths[i] = s;
+    panel.edge_normals[i] = s > 0.0 ? Vector3d(e.cross(nrm) * (1.0 / s)) : Vector3d::Zero();
+  }
+  // Few-point rule on the mean plane: triangle, 3-point degree-2 rule (Strang & Fix);
+  // quadrilateral, 2 × 2 Gauss on the bilinear map, weights rescaled to the panel area.
+  auto& q = panel.quad_points;
+  auto& w = panel.quad_weights;
+  if (n == 3) {
+    for (int k = 0; k < 3; ++k) {
+      q[k] = (4.0 * p[k] + p[(k + 1) % 3] + p[(k + 2) % 3]) / 6.0;
+      w[k] = panel.area / 3.0;
+    }
+    q[3] = Vector3d::Zero();
+    w[3] = 0.0;
+    return;
+  }
+  const double g = 0.5 / std::sqrt(3.0);
+  const double st[2] = {0.5 - g, 0.5 + g};
+  double wsum = 0.0;
+  int m = 0;
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      const double s = st[i], t = st[j];
+      q[m] = (1 - s) * (1 - t) * p[0] + s * (1 - t) * p[1] + s * t * p[2] + (1 - s) * t * p[3];
+      const Vector3d ds = (1 - t) * (p[1] - p[0]) + t * (p[2] - p[3]);
+      const Vector3d dt = (1 - s) * (p[3] - p[0]) + s * (p[2] - p[1]);
+      w[m] = ds.cross(dt).norm();
+      wsum += w[m];
+      ++m;
+    }
+  }
+  for (int k = 0; k < 4; ++k) w[k] *= panel.area / wsum;
 }
 
 FlatPanel mirror_in_free_surface(const FlatPanel& panel) {
@@ -49,6 +93,7 @@ FlatPanel mirror_in_free_surface(const FlatPanel& panel) {
   }
   m.normal = flip(panel.normal);
   m.centroid = flip(panel.centroid);
+  finish_flat_panel(m);
   return m;
 }
 
@@ -76,8 +121,7 @@ RankineIntegral rankine_panel_exact(const Vector3d& x, const FlatPanel& panel) {
   std::array<Vector3d, 4> R;
   std::array<double, 4> r;
   for (int i = 0; i < n; ++i) {
-    const Vector3d& v = panel.vertices[i];
-    R[i] = v - (v - panel.centroid).dot(nrm) * nrm - x;
+    R[i] = panel.plane_vertices[i] - x;
     r[i] = R[i].norm();
   }
 
@@ -85,10 +129,9 @@ RankineIntegral rankine_panel_exact(const Vector3d& x, const FlatPanel& panel) {
   Vector3d grad = Vector3d::Zero();
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1) % n;
-    const Vector3d e = R[j] - R[i];
-    const double s = e.norm();
+    const double s = panel.edge_lengths[i];
     if (s == 0.0) continue;  // collapsed edge (degenerate quad used as a triangle)
-    const Vector3d m = e.cross(nrm) * (1.0 / s);  // outward in-plane normal of the edge
+    const Vector3d& m = panel.edge_normals[i];  // outward in-plane normal of the edge
     const double d = R[i].dot(m);
     const double sum = r[i] + r[j];
     // (r_i + r_j)² − s² = 2 (r_i r_j + R_i·R_j): no cancellation away from the edge line.
@@ -132,46 +175,13 @@ RankineIntegral rankine_panel_one_point(const Vector3d& x, const FlatPanel& pane
 }
 
 RankineIntegral rankine_panel_far(const Vector3d& x, const FlatPanel& panel) {
-  // Quadrature points on the mean plane: triangle, 3-point degree-2 rule (Strang & Fix);
-  // quadrilateral, 2 × 2 Gauss on the bilinear map, weights rescaled to the panel area.
-  const Vector3d& n = panel.normal;
-  const Vector3d& c = panel.centroid;
-  std::array<Vector3d, 4> p;
-  for (int i = 0; i < panel.n_vertices; ++i) {
-    p[i] = panel.vertices[i] - (panel.vertices[i] - c).dot(n) * n;
-  }
-  std::array<Vector3d, 4> q;
-  std::array<double, 4> w;
-  int m = 0;
-  if (panel.n_vertices == 3) {
-    for (int k = 0; k < 3; ++k) {
-      q[k] = (4.0 * p[k] + p[(k + 1) % 3] + p[(k + 2) % 3]) / 6.0;
-      w[k] = panel.area / 3.0;
-    }
-    m = 3;
-  } else {
-    const double g = 0.5 / std::sqrt(3.0);
-    const double st[2] = {0.5 - g, 0.5 + g};
-    double wsum = 0.0;
-    for (int i = 0; i < 2; ++i) {
-      for (int j = 0; j < 2; ++j) {
-        const double s = st[i], t = st[j];
-        q[m] = (1 - s) * (1 - t) * p[0] + s * (1 - t) * p[1] + s * t * p[2] + (1 - s) * t * p[3];
-        const Vector3d ds = (1 - t) * (p[1] - p[0]) + t * (p[2] - p[3]);
-        const Vector3d dt = (1 - s) * (p[3] - p[0]) + s * (p[2] - p[1]);
-        w[m] = ds.cross(dt).norm();
-        wsum += w[m];
-        ++m;
-      }
-    }
-    for (int k = 0; k < 4; ++k) w[k] *= panel.area / wsum;
-  }
+  // The points and weights of finish_flat_panel (3 on a triangle, 2 × 2 Gauss on a quad).
   RankineIntegral out;
-  for (int k = 0; k < m; ++k) {
-    const Vector3d dx = x - q[k];
+  for (int k = 0; k < panel.n_vertices; ++k) {
+    const Vector3d dx = x - panel.quad_points[k];
     const double inv = 1.0 / dx.norm();
-    out.value += w[k] * inv;
-    out.gradient -= (w[k] * inv * inv * inv) * dx;
+    out.value += panel.quad_weights[k] * inv;
+    out.gradient -= (panel.quad_weights[k] * inv * inv * inv) * dx;
   }
   return out;
 }

@@ -39,12 +39,23 @@ struct FlatPanel {
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< m
   double area = 0.0;    ///< m²
   double radius = 0.0;  ///< m, largest centroid–vertex distance
+
+  // The parts of the integrals that do not depend on the field point, set by make_flat_panel
+  // and mirror_in_free_surface (finish_flat_panel) from the members above.
+  std::array<Eigen::Vector3d, 4> plane_vertices{};  ///< vertices projected on the mean plane
+  std::array<Eigen::Vector3d, 4> edge_normals{};    ///< outward in-plane unit normal of edge i → i+1
+  std::array<double, 4> edge_lengths{};            ///< m; 0 for a collapsed edge
+  std::array<Eigen::Vector3d, 4> quad_points{};     ///< the few-point rule's points (3 or 4)
+  std::array<double, 4> quad_weights{};            ///< m², summing to the area
 };
 
 /// Panel from its vertices (3 or 4, counter-clockwise about the wanted normal): the normal
 /// from the diagonals' cross product, area of the projection on the mean plane, area-weighted
 /// centroid of its triangles. Throws std::invalid_argument for n ∉ {3, 4} or zero area.
 FlatPanel make_flat_panel(const Eigen::Vector3d* vertices, int n_vertices);
+
+/// Sets the derived members of a panel whose vertices, normal, centroid and area are set.
+void finish_flat_panel(FlatPanel& panel);
 
 /// The same panel mirrored in the free surface z = 0 (ξ → ξ̄ = (ξx, ξy, −ξz)); the vertex
 /// order is reversed so that the normal stays the mirror image of the original one. Used for

@@ -113,6 +113,41 @@ TEST(PairSymmetricAssembly, NotUsedWithoutADeepWaterWavePart) {
   EXPECT_TRUE(pair_symmetric_applies(finite));
 }
 
+// The Rankine tiers of influence.hpp: the few-point rule at the inner edge of its tier
+// (kExactRatio radii) against the exact integral, worst of 200 directions, value and gradient
+// relative to the exact ones, for the panel shapes meshes produce (square, skew quad, 3:1
+// rectangle, triangle). Bound: the error the one-point rule already has at the inner edge of
+// its own tier (kOnePointRatio radii), which is measured alongside: the few-point tier must
+// not be the weakest link. Measured at 4.3 radii: 4.4e-4 … 1.05e-3; one-point at 7 radii
+// 6.4e-3 … 1.7e-2.
+TEST(RankineTiers, FewPointTierIsMoreAccurateThanTheOnePointTierBeyondIt) {
+  const Eigen::Vector3d sq[4] = {{-0.5, -0.5, 0}, {0.5, -0.5, 0}, {0.5, 0.5, 0}, {-0.5, 0.5, 0}};
+  const Eigen::Vector3d sk[4] = {{0, 0, 0}, {1.3, 0.1, 0.05}, {1.1, 0.9, -0.02}, {-0.1, 0.7, 0.0}};
+  const Eigen::Vector3d re[4] = {{-1.5, -0.5, 0}, {1.5, -0.5, 0}, {1.5, 0.5, 0}, {-1.5, 0.5, 0}};
+  const Eigen::Vector3d tr[3] = {{0, 0, 0}, {1, 0, 0}, {0.2, 0.9, 0}};
+  const green::FlatPanel panels[4] = {green::make_flat_panel(sq, 4), green::make_flat_panel(sk, 4),
+                                      green::make_flat_panel(re, 4), green::make_flat_panel(tr, 3)};
+  for (const green::FlatPanel& p : panels) {
+    double few = 0.0, one = 0.0;
+    for (int k = 0; k < 200; ++k) {
+      const double th = M_PI * (k % 20) / 19.0, ph = 0.7 * k;
+      const Eigen::Vector3d dir(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th));
+      const auto err = [](const green::RankineIntegral& a, const green::RankineIntegral& e) {
+        return std::max(std::abs(a.value - e.value) / e.value, (a.gradient - e.gradient).norm() / e.gradient.norm());
+      };
+      const Eigen::Vector3d x_few = p.centroid + (kExactRatio * (1 + 1e-9)) * p.radius * dir;
+      const Eigen::Vector3d x_one = p.centroid + (kOnePointRatio * (1 + 1e-9)) * p.radius * dir;
+      // What rankine_tiered gives just outside each boundary, against the exact integral.
+      few = std::max(few, err(rankine_tiered(x_few, p), green::rankine_panel_exact(x_few, p)));
+      one = std::max(one, err(rankine_tiered(x_one, p), green::rankine_panel_exact(x_one, p)));
+    }
+    std::printf("%d vertices: few-point %.2e at %.1f radii, one-point %.2e at %.1f radii\n", p.n_vertices, few,
+                kExactRatio, one, kOnePointRatio);
+    EXPECT_GT(few, 0.0);  // the few-point rule is in use there, not the exact formula
+    EXPECT_LT(few, 0.25 * one);
+  }
+}
+
 // The solver's results with symmetry off (pair-symmetric fill) against the symmetric solve
 // (per-entry fill on the blocks) are covered by tests/bem/test_bem_unit.cpp (BemSymmetry.*,
 // criterion 1e-10).
