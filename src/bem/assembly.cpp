@@ -184,9 +184,9 @@ bool cpu_has_avx2_fma() {
 }
 
 // Groups of 4 consecutive rows in AVX2/FMA lanes (n a multiple of 4); see entry_pair() for the
-// formulas. w[k] is the wave part of pair (i0 + k, j).
+// formulas. w.get(k) is the wave part of pair (i0 + k, j).
 __attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, const Context& c, int i0, int j, int n,
-                                                         const green::WaveGradient* w, FarResults& res) {
+                                                         const green::WaveBatch& w, FarResults& res) {
   const __m256d k4 = _mm256_set1_pd(kInv4Pi), sgn = _mm256_set1_pd(c.g.image_sign);
   const std::size_t uj = std::size_t(j);
   const __m256d cjx = _mm256_set1_pd(pa.x[uj]), cjy = _mm256_set1_pd(pa.y[uj]), cjz = _mm256_set1_pd(pa.z[uj]);
@@ -194,7 +194,6 @@ __attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, c
   const __m256d mjx = _mm256_set1_pd(pa.mx[uj]), mjy = _mm256_set1_pd(pa.my[uj]), mjz = _mm256_set1_pd(pa.mz[uj]);
   const __m256d Aj = _mm256_set1_pd(pa.area[uj]), rj = _mm256_set1_pd(pa.radius[uj]);
   const __m256d one = _mm256_set1_pd(1.0), ratio = _mm256_set1_pd(kOnePointTier);
-  static_assert(sizeof(green::WaveGradient) == 6 * sizeof(double));
   for (int k = 0; k < n; k += 4) {
     const std::size_t i = std::size_t(i0 + k);
     const __m256d cix = _mm256_loadu_pd(&pa.x[i]), ciy = _mm256_loadu_pd(&pa.y[i]);
@@ -202,10 +201,9 @@ __attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, c
     const __m256d nix = _mm256_loadu_pd(&pa.nx[i]), niy = _mm256_loadu_pd(&pa.ny[i]);
     const __m256d niz = _mm256_loadu_pd(&pa.nz[i]);
     const __m256d Ai = _mm256_loadu_pd(&pa.area[i]);
-    const double* wk = reinterpret_cast<const double*>(w + k);
-    const __m256d v_re = _mm256_setr_pd(wk[0], wk[6 + 0], wk[12 + 0], wk[18 + 0]), v_im = _mm256_setr_pd(wk[1], wk[6 + 1], wk[12 + 1], wk[18 + 1]);
-    const __m256d h_re = _mm256_setr_pd(wk[2], wk[6 + 2], wk[12 + 2], wk[18 + 2]), h_im = _mm256_setr_pd(wk[3], wk[6 + 3], wk[12 + 3], wk[18 + 3]);
-    const __m256d gz_re = _mm256_setr_pd(wk[4], wk[6 + 4], wk[12 + 4], wk[18 + 4]), gz_im = _mm256_setr_pd(wk[5], wk[6 + 5], wk[12 + 5], wk[18 + 5]);
+    const __m256d v_re = _mm256_loadu_pd(w.value_re + k), v_im = _mm256_loadu_pd(w.value_im + k);
+    const __m256d h_re = _mm256_loadu_pd(w.h_re + k), h_im = _mm256_loadu_pd(w.h_im + k);
+    const __m256d gz_re = _mm256_loadu_pd(w.gz_re + k), gz_im = _mm256_loadu_pd(w.gz_im + k);
 
     const __m256d dx = _mm256_sub_pd(cix, cjx), dy = _mm256_sub_pd(ciy, cjy);
     const __m256d dz = _mm256_sub_pd(ciz, cjz), dz1 = _mm256_add_pd(ciz, cjz);
@@ -355,7 +353,8 @@ void fill_pair_symmetric(const PanelSet& set, const GreenSetup& g, bool direct, 
       // then groups of 4 rows in lanes by the one-point rule, stored, and the near pairs among
       // them (and the rows left over) recomputed by the near rule.
       double wdx[kPairTile], wdy[kPairTile], wzs[kPairTile];
-      green::WaveGradient wave[kPairTile];
+      double wv[6][kPairTile];
+      const green::WaveBatch wave{wv[0], wv[1], wv[2], wv[3], wv[4], wv[5]};
       for (int j = j0; j < j1; ++j) {
         const int i_end = I == J ? j : i1;
         const int n = i_end - i0;
@@ -375,11 +374,11 @@ void fill_pair_symmetric(const PanelSet& set, const GreenSetup& g, bool direct, 
           for (int k = 0; k < n4; k += 4)
             for (int mask = far.near_mask[k / 4]; mask != 0; mask &= mask - 1) {
               const int l = k + __builtin_ctz(unsigned(mask));
-              near_pair(i0 + l, j, wave[l]);
+              near_pair(i0 + l, j, wave.get(l));
             }
         }
 #endif
-        for (int k = n4; k < n; ++k) near_pair(i0 + k, j, wave[k]);
+        for (int k = n4; k < n; ++k) near_pair(i0 + k, j, wave.get(k));
         if (I == J) entry_generic(c, out, j, j);
       }
     }

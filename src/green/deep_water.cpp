@@ -32,6 +32,7 @@
 #include <boost/math/special_functions/bessel.hpp>
 #include <boost/math/special_functions/expint.hpp>
 
+#include "green/avx2_math.hpp"
 #include "green/fast_log.hpp"
 #include "green/special_functions.hpp"
 
@@ -448,62 +449,6 @@ namespace {
 // nodes (T, T_r) two loads) and transposed into lanes.
 #define ABREAST_AVX2 __attribute__((target("avx2,fma"), always_inline)) inline
 
-// ln x for normal x > 0, as fast_log(). The exponent e is read from the bits of
-// x − √½·2^e shifted by the bias (AVX2 has no 64-bit arithmetic shift): eb = e + 1023 ≥ 0.
-ABREAST_AVX2 __m256d log4(__m256d x) {
-  const __m256i bits = _mm256_castpd_si256(x);
-  const __m256i bias = _mm256_set1_epi64x(1023ll << 52);
-  const __m256i t = _mm256_add_epi64(_mm256_sub_epi64(bits, _mm256_set1_epi64x(0x3FE6A09E667F3BCDll)), bias);
-  const __m256i eb = _mm256_srli_epi64(t, 52);
-  const __m256d m = _mm256_castsi256_pd(_mm256_add_epi64(_mm256_sub_epi64(bits, _mm256_slli_epi64(eb, 52)), bias));
-  const __m256d de =
-      _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(eb, _mm256_set1_epi64x(0x4330000000000000ll))),
-                    _mm256_set1_pd(4503599627370496.0 + 1023.0));
-  const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d s = _mm256_div_pd(_mm256_sub_pd(m, one), _mm256_add_pd(m, one));
-  const __m256d s2 = _mm256_mul_pd(s, s);
-  __m256d p = _mm256_fmadd_pd(s2, _mm256_set1_pd(1.0 / 17.0), _mm256_set1_pd(1.0 / 15.0));
-  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 13.0));
-  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 11.0));
-  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 9.0));
-  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 7.0));
-  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 5.0));
-  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 3.0));
-  p = _mm256_fmadd_pd(p, s2, one);
-  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
-  const __m256d lo = _mm256_fmadd_pd(de, _mm256_set1_pd(kLn2Lo), _mm256_mul_pd(_mm256_add_pd(s, s), p));
-  return _mm256_fmadd_pd(de, _mm256_set1_pd(kLn2Hi), lo);
-}
-
-// e^{−a} for a ≥ 0, as fast_exp_neg(): k = round(−a/ln 2) by the 1.5·2^52 trick, whose low
-// bits also give 2^k's exponent field.
-ABREAST_AVX2 __m256d exp_neg4(__m256d a) {
-  constexpr double kInvLn2 = 1.4426950408889634;
-  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
-  const __m256d round = _mm256_set1_pd(6755399441055744.0);
-  const __m256d kd = _mm256_fnmadd_pd(a, _mm256_set1_pd(kInvLn2), round);
-  const __m256d k = _mm256_sub_pd(kd, round);
-  __m256d f = _mm256_fnmadd_pd(k, _mm256_set1_pd(kLn2Hi), _mm256_sub_pd(_mm256_setzero_pd(), a));
-  f = _mm256_fnmadd_pd(k, _mm256_set1_pd(kLn2Lo), f);
-  __m256d p = _mm256_fmadd_pd(_mm256_set1_pd(1.0 / 6227020800.0), f, _mm256_set1_pd(1.0 / 479001600.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 39916800.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 3628800.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 362880.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 40320.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 5040.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 720.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 120.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 24.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 6.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(0.5));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0));
-  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0));
-  const __m256d scale = _mm256_castsi256_pd(
-      _mm256_slli_epi64(_mm256_add_epi64(_mm256_castpd_si256(kd), _mm256_set1_epi64x(1023)), 52));
-  const __m256d e = _mm256_mul_pd(p, scale);
-  return _mm256_and_pd(e, _mm256_cmp_pd(a, _mm256_set1_pd(690.0), _CMP_LE_OQ));
-}
-
 // Lagrange weights (lagrange4) of the fractions t in four lanes.
 ABREAST_AVX2 void lagrange4_x4(__m256d t, __m256d w[4]) {
   const __m256d one = _mm256_set1_pd(1.0);
@@ -531,9 +476,14 @@ struct TableView {
   int n_line;
 };
 
+// evaluate_wave()'s six parts of four pairs, in lanes.
+struct Wave4 {
+  __m256d v_re, v_im, h_re, h_im, gz_re, gz_im;
+};
+
 // Four pairs; false (nothing written) when a lane is outside the tabulated range 0 < ρ < 100.
 __attribute__((target("avx2,fma"))) bool wave4_avx2(const TableView& tv, const double* dxp, const double* dyp,
-                                                     const double* zsp, double nu, WaveGradient* out) {
+                                                     const double* zsp, double nu, Wave4& out) {
   const __m256d dx = _mm256_loadu_pd(dxp), dy = _mm256_loadu_pd(dyp), zs = _mm256_loadu_pd(zsp);
   const __m256d vnu = _mm256_set1_pd(nu);
   const __m256d R2 = _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx));
@@ -624,19 +574,37 @@ __attribute__((target("avx2,fma"))) bool wave4_avx2(const TableView& tv, const d
   const __m256d vf2 = _mm256_set1_pd(f2);
   const __m256d im = _mm256_mul_pd(_mm256_set1_pd(2.0 * kPi), _mm256_mul_pd(ez, j0));
   const __m256d c = _mm256_and_pd(_mm256_div_pd(vf2, R), _mm256_cmp_pd(R, _mm256_setzero_pd(), _CMP_GT_OQ));
+  out.v_re = _mm256_mul_pd(_mm256_set1_pd(2.0 * f), L);
+  out.v_im = _mm256_mul_pd(_mm256_set1_pd(f), im);
+  out.gz_re = _mm256_mul_pd(_mm256_set1_pd(2.0 * f2), _mm256_add_pd(L, inv_rho));
+  out.gz_im = _mm256_mul_pd(vf2, im);
+  out.h_re = _mm256_mul_pd(_mm256_add_pd(c, c), L_r);
+  out.h_im = _mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(-2.0 * kPi), c), _mm256_mul_pd(ez, j1));
+  return true;
+}
+
+// The four pairs' Wave4 into WaveGradients (array of structs) or into a WaveBatch at k.
+__attribute__((target("avx2,fma"))) void store_wave4(const Wave4& w, WaveGradient* out) {
   alignas(32) double v_re[4], v_im[4], gz_re[4], gz_im[4], h_re[4], h_im[4];
-  _mm256_store_pd(v_re, _mm256_mul_pd(_mm256_set1_pd(2.0 * f), L));
-  _mm256_store_pd(v_im, _mm256_mul_pd(_mm256_set1_pd(f), im));
-  _mm256_store_pd(gz_re, _mm256_mul_pd(_mm256_set1_pd(2.0 * f2), _mm256_add_pd(L, inv_rho)));
-  _mm256_store_pd(gz_im, _mm256_mul_pd(vf2, im));
-  _mm256_store_pd(h_re, _mm256_mul_pd(_mm256_add_pd(c, c), L_r));
-  _mm256_store_pd(h_im, _mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(-2.0 * kPi), c), _mm256_mul_pd(ez, j1)));
+  _mm256_store_pd(v_re, w.v_re);
+  _mm256_store_pd(v_im, w.v_im);
+  _mm256_store_pd(gz_re, w.gz_re);
+  _mm256_store_pd(gz_im, w.gz_im);
+  _mm256_store_pd(h_re, w.h_re);
+  _mm256_store_pd(h_im, w.h_im);
   for (int l = 0; l < 4; ++l) {
     out[l].value = {v_re[l], v_im[l]};
     out[l].h = {h_re[l], h_im[l]};
     out[l].gz = {gz_re[l], gz_im[l]};
   }
-  return true;
+}
+__attribute__((target("avx2,fma"))) void store_wave4(const Wave4& w, const WaveBatch& out, int k) {
+  _mm256_storeu_pd(out.value_re + k, w.v_re);
+  _mm256_storeu_pd(out.value_im + k, w.v_im);
+  _mm256_storeu_pd(out.h_re + k, w.h_re);
+  _mm256_storeu_pd(out.h_im + k, w.h_im);
+  _mm256_storeu_pd(out.gz_re + k, w.gz_re);
+  _mm256_storeu_pd(out.gz_im + k, w.gz_im);
 }
 
 #undef ABREAST_AVX2
@@ -656,14 +624,36 @@ void DeepWaterGreen::evaluate_wave_batch(int n, const double* dx, const double* 
   static_assert(sizeof(Node) == 2 * sizeof(double) && sizeof(LineNode) == 4 * sizeof(double));
   if (cpu_has_avx2_fma()) {
     const TableView tv{&table_.front().T, n_r_, n_z_, &line_.front().j0, static_cast<int>(line_.size())};
+    Wave4 w;
     for (; k + 4 <= n; k += 4) {
-      if (!wave4_avx2(tv, dx + k, dy + k, zs + k, nu, out + k)) {
+      if (wave4_avx2(tv, dx + k, dy + k, zs + k, nu, w)) {
+        store_wave4(w, out + k);
+      } else {
         for (int l = k; l < k + 4; ++l) out[l] = evaluate_wave(dx[l], dy[l], zs[l], nu);
       }
     }
   }
 #endif
   for (; k < n; ++k) out[k] = evaluate_wave(dx[k], dy[k], zs[k], nu);
+}
+
+void DeepWaterGreen::evaluate_wave_batch(int n, const double* dx, const double* dy, const double* zs, double nu,
+                                         const WaveBatch& out) const {
+  int k = 0;
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (cpu_has_avx2_fma()) {
+    const TableView tv{&table_.front().T, n_r_, n_z_, &line_.front().j0, static_cast<int>(line_.size())};
+    Wave4 w;
+    for (; k + 4 <= n; k += 4) {
+      if (wave4_avx2(tv, dx + k, dy + k, zs + k, nu, w)) {
+        store_wave4(w, out, k);
+      } else {
+        for (int l = k; l < k + 4; ++l) out.set(l, evaluate_wave(dx[l], dy[l], zs[l], nu));
+      }
+    }
+  }
+#endif
+  for (; k < n; ++k) out.set(k, evaluate_wave(dx[k], dy[k], zs[k], nu));
 }
 
 GreenValue DeepWaterGreen::evaluate(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, double nu) const {

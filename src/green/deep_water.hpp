@@ -62,6 +62,28 @@ struct WaveGradient {
   std::complex<double> value{}, h{}, gz{};
 };
 
+/// WaveGradients of n pairs as six arrays of n doubles (struct of arrays): pair k is
+/// {value_re[k] + i value_im[k], h_re[k] + i h_im[k], gz_re[k] + i gz_im[k]}.
+struct WaveBatch {
+  double* value_re;
+  double* value_im;
+  double* h_re;
+  double* h_im;
+  double* gz_re;
+  double* gz_im;
+  WaveGradient get(int k) const {
+    return {{value_re[k], value_im[k]}, {h_re[k], h_im[k]}, {gz_re[k], gz_im[k]}};
+  }
+  void set(int k, const WaveGradient& w) const {
+    value_re[k] = w.value.real();
+    value_im[k] = w.value.imag();
+    h_re[k] = w.h.real();
+    h_im[k] = w.h.imag();
+    gz_re[k] = w.gz.real();
+    gz_im[k] = w.gz.imag();
+  }
+};
+
 struct KernelOut;
 
 /// The deep-water wave part, tabulated in its constructor (0.05–0.3 s, OpenMP) and
@@ -92,6 +114,11 @@ class DeepWaterGreen {
   /// otherwise and for groups with a lane outside the table (ρ ≥ 100, or ρ = 0).
   void evaluate_wave_batch(int n, const double* dx, const double* dy, const double* zs, double nu,
                            WaveGradient* out) const;
+
+  /// The same numbers in struct-of-arrays form (WaveBatch), as the assembly's vector lanes
+  /// load them.
+  void evaluate_wave_batch(int n, const double* dx, const double* dy, const double* zs, double nu,
+                           const WaveBatch& out) const;
 
   /// Sizes of the 2-D table (r, Z) and of the 1-D table, for the record.
   int n_r() const { return n_r_; }

@@ -41,12 +41,21 @@ struct FlatPanel {
   double radius = 0.0;  ///< m, largest centroid–vertex distance
 
   // The parts of the integrals that do not depend on the field point, set by make_flat_panel
-  // and mirror_in_free_surface (finish_flat_panel) from the members above.
-  std::array<Eigen::Vector3d, 4> plane_vertices{};  ///< vertices projected on the mean plane
-  std::array<Eigen::Vector3d, 4> edge_normals{};    ///< outward in-plane unit normal of edge i → i+1
-  std::array<double, 4> edge_lengths{};            ///< m; 0 for a collapsed edge
-  std::array<Eigen::Vector3d, 4> quad_points{};     ///< the few-point rule's points (3 or 4)
-  std::array<double, 4> quad_weights{};            ///< m², summing to the area
+  // and mirror_in_free_surface (finish_flat_panel) from the members above, one element per
+  // vertex / edge / quadrature point (the vector lanes of rankine.cpp load them as they are).
+  // A triangle's element 3 repeats vertex 0, with a zero-length edge and a zero-weight point
+  // at the centroid.
+  alignas(32) std::array<double, 4> plane_x{};  ///< m; vertices projected on the mean plane
+  alignas(32) std::array<double, 4> plane_y{};
+  alignas(32) std::array<double, 4> plane_z{};
+  alignas(32) std::array<double, 4> edge_nx{};  ///< outward in-plane unit normal of edge k → k+1
+  alignas(32) std::array<double, 4> edge_ny{};
+  alignas(32) std::array<double, 4> edge_nz{};
+  alignas(32) std::array<double, 4> edge_length{};  ///< m; 0 for a collapsed edge
+  alignas(32) std::array<double, 4> quad_x{};   ///< m; the few-point rule's points
+  alignas(32) std::array<double, 4> quad_y{};
+  alignas(32) std::array<double, 4> quad_z{};
+  alignas(32) std::array<double, 4> quad_w{};   ///< m², summing to the area
 };
 
 /// Panel from its vertices (3 or 4, counter-clockwise about the wanted normal): the normal
@@ -84,6 +93,11 @@ RankineIntegral rankine_panel_far(const Eigen::Vector3d& x, const FlatPanel& pan
 
 /// One-point (centroid) rule: S = A/|x − c|, ∇S = −A (x − c)/|x − c|³; error ∝ (radius/d)².
 RankineIntegral rankine_panel_one_point(const Eigen::Vector3d& x, const FlatPanel& panel);
+
+/// The scalar code paths of the two routines above (which use AVX2/FMA lanes when the CPU
+/// has them), for the tests that compare the two.
+RankineIntegral rankine_panel_exact_scalar(const Eigen::Vector3d& x, const FlatPanel& panel);
+RankineIntegral rankine_panel_far_scalar(const Eigen::Vector3d& x, const FlatPanel& panel);
 
 /// The entry point: exact when |x − c| ≤ far_ratio × radius, few-point rule beyond.
 RankineIntegral rankine_panel_integral(const Eigen::Vector3d& x, const FlatPanel& panel,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <boost/math/quadrature/gauss.hpp>
@@ -158,6 +159,35 @@ TEST(Rankine, FarFieldSwitchError) {
   const FlatPanel p = square(0.5);
   const Vector3d x = p.centroid + 3.0 * p.radius * Vector3d::UnitX();
   EXPECT_EQ(rankine_panel_integral(x, p).value, rankine_panel_exact(x, p).value);
+}
+
+// rankine_panel_exact and rankine_panel_far run in AVX2/FMA lanes when the CPU has them; the
+// lanes use the same formulas in another order (FMA contraction, lane sums), so they must
+// equal the scalar code paths to round-off: 1e-13 of max(|value|, |gradient|) at points near
+// and far, above, below and on the panel's plane, at a vertex's projection and beside an edge.
+TEST(Rankine, VectorLanesEqualTheScalarPath) {
+  double worst = 0.0;
+  for (const FlatPanel& p : {square(0.5), skew_quad(), triangle(), mirror_in_free_surface(skew_quad())}) {
+    std::vector<Vector3d> pts = {p.centroid, p.centroid + 0.01 * p.normal, p.centroid - 0.3 * p.normal,
+                                 p.vertices[1] + 1e-3 * p.normal, 0.5 * (p.vertices[0] + p.vertices[1]) + 0.2 * p.normal,
+                                 p.centroid + Vector3d(0.1, 0.2, 0.3)};
+    for (int k = 0; k < 40; ++k) {
+      const double th = kPi * (k % 8) / 7.0, ph = 0.9 * k, d = p.radius * (0.2 + 0.25 * k);
+      pts.push_back(p.centroid + d * Vector3d(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+    }
+    for (const Vector3d& x : pts) {
+      const RankineIntegral a = rankine_panel_exact(x, p), b = rankine_panel_exact_scalar(x, p);
+      const double scale = std::max(std::abs(b.value), b.gradient.norm());
+      worst = std::max(worst, std::max(std::abs(a.value - b.value), (a.gradient - b.gradient).norm()) / scale);
+      if ((x - p.centroid).norm() > 2.0 * p.radius) {
+        const RankineIntegral f = rankine_panel_far(x, p), g = rankine_panel_far_scalar(x, p);
+        const double sf = std::max(std::abs(g.value), g.gradient.norm());
+        worst = std::max(worst, std::max(std::abs(f.value - g.value), (f.gradient - g.gradient).norm()) / sf);
+      }
+    }
+  }
+  std::printf("vector lanes vs scalar: %.2e of the largest component\n", worst);
+  EXPECT_LT(worst, 1e-13);
 }
 
 TEST(Rankine, ImagePanelIsTheMirror) {

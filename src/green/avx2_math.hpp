@@ -1,0 +1,75 @@
+// ln x and e^{−a} in four AVX2/FMA lanes, for the vectorised Green-function kernels
+// (deep_water.cpp, rankine.cpp): the same reductions and series as fast_log.hpp's scalar
+// logarithm (2 ulp) and deep_water.cpp's e^{−a}. The functions carry target("avx2,fma") and are
+// always inlined, so they may only be called from functions compiled for that target, which
+// the callers choose at run time (__builtin_cpu_supports); the build stays baseline x86-64.
+// Not for 0, subnormals, infinity or NaN (callers guard).
+#pragma once
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+
+namespace abreast::green {
+
+#define ABREAST_AVX2 __attribute__((target("avx2,fma"), always_inline)) inline
+
+// ln x for normal x > 0, as fast_log(). The exponent e is read from the bits of
+// x − √½·2^e shifted by the bias (AVX2 has no 64-bit arithmetic shift): eb = e + 1023 ≥ 0.
+ABREAST_AVX2 __m256d log4(__m256d x) {
+  const __m256i bits = _mm256_castpd_si256(x);
+  const __m256i bias = _mm256_set1_epi64x(1023ll << 52);
+  const __m256i t = _mm256_add_epi64(_mm256_sub_epi64(bits, _mm256_set1_epi64x(0x3FE6A09E667F3BCDll)), bias);
+  const __m256i eb = _mm256_srli_epi64(t, 52);
+  const __m256d m = _mm256_castsi256_pd(_mm256_add_epi64(_mm256_sub_epi64(bits, _mm256_slli_epi64(eb, 52)), bias));
+  const __m256d de =
+      _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(eb, _mm256_set1_epi64x(0x4330000000000000ll))),
+                    _mm256_set1_pd(4503599627370496.0 + 1023.0));
+  const __m256d one = _mm256_set1_pd(1.0);
+  const __m256d s = _mm256_div_pd(_mm256_sub_pd(m, one), _mm256_add_pd(m, one));
+  const __m256d s2 = _mm256_mul_pd(s, s);
+  __m256d p = _mm256_fmadd_pd(s2, _mm256_set1_pd(1.0 / 17.0), _mm256_set1_pd(1.0 / 15.0));
+  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 13.0));
+  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 11.0));
+  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 9.0));
+  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 7.0));
+  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 5.0));
+  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 3.0));
+  p = _mm256_fmadd_pd(p, s2, one);
+  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+  const __m256d lo = _mm256_fmadd_pd(de, _mm256_set1_pd(kLn2Lo), _mm256_mul_pd(_mm256_add_pd(s, s), p));
+  return _mm256_fmadd_pd(de, _mm256_set1_pd(kLn2Hi), lo);
+}
+
+// e^{−a} for a ≥ 0, as fast_exp_neg(): k = round(−a/ln 2) by the 1.5·2^52 trick, whose low
+// bits also give 2^k's exponent field.
+ABREAST_AVX2 __m256d exp_neg4(__m256d a) {
+  constexpr double kInvLn2 = 1.4426950408889634;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
+  const __m256d round = _mm256_set1_pd(6755399441055744.0);
+  const __m256d kd = _mm256_fnmadd_pd(a, _mm256_set1_pd(kInvLn2), round);
+  const __m256d k = _mm256_sub_pd(kd, round);
+  __m256d f = _mm256_fnmadd_pd(k, _mm256_set1_pd(kLn2Hi), _mm256_sub_pd(_mm256_setzero_pd(), a));
+  f = _mm256_fnmadd_pd(k, _mm256_set1_pd(kLn2Lo), f);
+  __m256d p = _mm256_fmadd_pd(_mm256_set1_pd(1.0 / 6227020800.0), f, _mm256_set1_pd(1.0 / 479001600.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 39916800.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 3628800.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 362880.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 40320.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 5040.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 720.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 120.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 24.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0 / 6.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(0.5));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0));
+  p = _mm256_fmadd_pd(p, f, _mm256_set1_pd(1.0));
+  const __m256d scale = _mm256_castsi256_pd(
+      _mm256_slli_epi64(_mm256_add_epi64(_mm256_castpd_si256(kd), _mm256_set1_epi64x(1023)), 52));
+  const __m256d e = _mm256_mul_pd(p, scale);
+  return _mm256_and_pd(e, _mm256_cmp_pd(a, _mm256_set1_pd(690.0), _CMP_LE_OQ));
+}
+
+#undef ABREAST_AVX2
+
+}  // namespace abreast::green
+#endif
