@@ -358,12 +358,14 @@ void fill_pair_symmetric(const PanelSet& set, const GreenSetup& g, bool direct, 
       for (int j = j0; j < j1; ++j) {
         const int i_end = I == J ? j : i1;
         const int n = i_end - i0;
-        const Eigen::Vector3d& cj = set.panels[std::size_t(j)].centroid;
+        const std::size_t uj = std::size_t(j);
+        const double* px = arrays.x.data() + i0;
+        const double* py = arrays.y.data() + i0;
+        const double* pz = arrays.z.data() + i0;
         for (int k = 0; k < n; ++k) {
-          const Eigen::Vector3d& ci = set.panels[std::size_t(i0 + k)].centroid;
-          wdx[k] = ci.x() - cj.x();
-          wdy[k] = ci.y() - cj.y();
-          wzs[k] = std::min(ci.z() + cj.z(), 0.0);
+          wdx[k] = px[k] - arrays.x[uj];
+          wdy[k] = py[k] - arrays.y[uj];
+          wzs[k] = std::min(pz[k] + arrays.z[uj], 0.0);
         }
         g.wave->evaluate_wave_batch(n, wdx, wdy, wzs, g.nu, wave);
         const int n4 = vector_lanes ? n - n % 4 : 0;
