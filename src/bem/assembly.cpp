@@ -304,6 +304,75 @@ __attribute__((target("avx2,fma"))) void store_far(const FarResults& far, const 
     }
   }
 }
+
+// One direction of far_pairs_avx2: the entries (field[m], k) of source panel k at the field
+// points field[m], m < n (a multiple of 4), by the one-point rule, and per group of 4 the
+// lanes within the tier of the panel or its image (bit l set: recompute by the near rule).
+struct ColumnResults {
+  double s_re[ColumnInfluence::kMaxBatch], s_im[ColumnInfluence::kMaxBatch];
+  double d_re[ColumnInfluence::kMaxBatch], d_im[ColumnInfluence::kMaxBatch];
+  int near_mask[ColumnInfluence::kMaxBatch / 4];
+};
+
+// v[r[0]], …, v[r[3]] in four lanes.
+__attribute__((target("avx2,fma"), always_inline)) inline __m256d gather4(const std::vector<double>& v, const int* r) {
+  return _mm256_setr_pd(v[std::size_t(r[0])], v[std::size_t(r[1])], v[std::size_t(r[2])], v[std::size_t(r[3])]);
+}
+
+__attribute__((target("avx2,fma"))) void far_column_avx2(const PanelArrays& pa, double image_sign, bool direct,
+                                                          const int* field, int n, int k, const green::WaveBatch& w,
+                                                          ColumnResults& res) {
+  const __m256d k4 = _mm256_set1_pd(kInv4Pi), sgn = _mm256_set1_pd(image_sign);
+  const std::size_t uk = std::size_t(k);
+  const __m256d cjx = _mm256_set1_pd(pa.x[uk]), cjy = _mm256_set1_pd(pa.y[uk]), cjz = _mm256_set1_pd(pa.z[uk]);
+  const __m256d njx = _mm256_set1_pd(pa.nx[uk]), njy = _mm256_set1_pd(pa.ny[uk]), njz = _mm256_set1_pd(pa.nz[uk]);
+  const __m256d mjx = _mm256_set1_pd(pa.mx[uk]), mjy = _mm256_set1_pd(pa.my[uk]), mjz = _mm256_set1_pd(pa.mz[uk]);
+  const __m256d Aj = _mm256_set1_pd(pa.area[uk]);
+  const double tier = kOnePointTier * pa.radius[uk];
+  const __m256d tier2 = _mm256_set1_pd(tier * tier);
+  const __m256d one = _mm256_set1_pd(1.0), mk = _mm256_set1_pd(-kInv4Pi);
+  for (int m = 0; m < n; m += 4) {
+    const int* r = field + m;
+    const __m256d dx = _mm256_sub_pd(gather4(pa.x, r), cjx), dy = _mm256_sub_pd(gather4(pa.y, r), cjy);
+    const __m256d ciz = gather4(pa.z, r);
+    const __m256d dz = _mm256_sub_pd(ciz, cjz), dz1 = _mm256_add_pd(ciz, cjz);
+    const __m256d R2 = _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx));
+    const __m256d d2 = _mm256_fmadd_pd(dz, dz, R2), d12 = _mm256_fmadd_pd(dz1, dz1, R2);
+    res.near_mask[m / 4] = _mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(d2, tier2, _CMP_LE_OQ),
+                                                           _mm256_cmp_pd(d12, tier2, _CMP_LE_OQ)));
+    const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(d2));
+    const __m256d inv1 = _mm256_div_pd(one, _mm256_sqrt_pd(d12));
+    const __m256d i3 = _mm256_mul_pd(_mm256_mul_pd(inv, inv), inv), i13 = _mm256_mul_pd(_mm256_mul_pd(inv1, inv1), inv1);
+    const __m256d s_ij = _mm256_mul_pd(_mm256_mul_pd(mk, Aj), _mm256_fmadd_pd(sgn, inv1, inv));
+    const __m256d ux = _mm256_mul_pd(dx, i3), uy = _mm256_mul_pd(dy, i3), uz = _mm256_mul_pd(dz, i3);
+    const __m256d vx = _mm256_mul_pd(dx, i13), vy = _mm256_mul_pd(dy, i13), vz = _mm256_mul_pd(dz1, i13);
+    const __m256d v_re = _mm256_loadu_pd(w.value_re + m), v_im = _mm256_loadu_pd(w.value_im + m);
+    const __m256d h_re = _mm256_loadu_pd(w.h_re + m), h_im = _mm256_loadu_pd(w.h_im + m);
+    const __m256d gz_re = _mm256_loadu_pd(w.gz_re + m), gz_im = _mm256_loadu_pd(w.gz_im + m);
+    const __m256d hx_re = _mm256_mul_pd(h_re, dx), hx_im = _mm256_mul_pd(h_im, dx);
+    const __m256d hy_re = _mm256_mul_pd(h_re, dy), hy_im = _mm256_mul_pd(h_im, dy);
+    __m256d dn, w_re, w_im;
+    if (direct) {
+      const __m256d nju = _mm256_fmadd_pd(njz, uz, _mm256_fmadd_pd(njy, uy, _mm256_mul_pd(njx, ux)));
+      const __m256d mjv = _mm256_fmadd_pd(mjz, vz, _mm256_fmadd_pd(mjy, vy, _mm256_mul_pd(mjx, vx)));
+      dn = _mm256_mul_pd(_mm256_mul_pd(mk, Aj), _mm256_fmadd_pd(sgn, mjv, nju));
+      // n_k · (−hx, −hy, gz)
+      w_re = _mm256_fmadd_pd(njz, gz_re, _mm256_fnmadd_pd(njy, hy_re, _mm256_mul_pd(_mm256_sub_pd(_mm256_setzero_pd(), njx), hx_re)));
+      w_im = _mm256_fmadd_pd(njz, gz_im, _mm256_fnmadd_pd(njy, hy_im, _mm256_mul_pd(_mm256_sub_pd(_mm256_setzero_pd(), njx), hx_im)));
+    } else {
+      const __m256d nix = gather4(pa.nx, r), niy = gather4(pa.ny, r), niz = gather4(pa.nz, r);
+      const __m256d ax = _mm256_fmadd_pd(sgn, vx, ux), ay = _mm256_fmadd_pd(sgn, vy, uy);
+      const __m256d az = _mm256_fmadd_pd(sgn, vz, uz);
+      dn = _mm256_mul_pd(_mm256_mul_pd(k4, Aj), _mm256_fmadd_pd(niz, az, _mm256_fmadd_pd(niy, ay, _mm256_mul_pd(nix, ax))));
+      w_re = _mm256_fmadd_pd(niz, gz_re, _mm256_fmadd_pd(niy, hy_re, _mm256_mul_pd(nix, hx_re)));
+      w_im = _mm256_fmadd_pd(niz, gz_im, _mm256_fmadd_pd(niy, hy_im, _mm256_mul_pd(nix, hx_im)));
+    }
+    _mm256_storeu_pd(res.s_re + m, _mm256_fmadd_pd(Aj, v_re, s_ij));
+    _mm256_storeu_pd(res.s_im + m, _mm256_mul_pd(Aj, v_im));
+    _mm256_storeu_pd(res.d_re + m, _mm256_fmadd_pd(Aj, w_re, dn));
+    _mm256_storeu_pd(res.d_im + m, _mm256_mul_pd(Aj, w_im));
+  }
+}
 #else
 bool cpu_has_avx2_fma() { return false; }
 #endif
@@ -394,5 +463,71 @@ template void fill_pair_symmetric<double>(const PanelSet&, const GreenSetup&, bo
                                           CMatrix<double>&);
 template void fill_pair_symmetric<float>(const PanelSet&, const GreenSetup&, bool, int, int, int, CMatrix<float>&,
                                          CMatrix<float>&);
+
+struct ColumnInfluence::Impl {
+  Context c;
+  PanelArrays arrays;
+  bool vector_lanes;
+  Impl(const PanelSet& set, const GreenSetup& g, bool direct, int n_hull_panels)
+      : c{set, g, g, direct, n_hull_panels}, arrays(set), vector_lanes(cpu_has_avx2_fma()) {
+    c.rankine_only.wave = nullptr;
+  }
+};
+
+ColumnInfluence::ColumnInfluence(const PanelSet& set, const GreenSetup& g, bool direct, int n_hull_panels)
+    : im_(std::make_unique<Impl>(set, g, direct, n_hull_panels)) {}
+ColumnInfluence::~ColumnInfluence() = default;
+
+void ColumnInfluence::operator()(const int* field, int n, int k, std::complex<double>* out_s,
+                                 std::complex<double>* out_d) const {
+  const Context& c = im_->c;
+  const PanelArrays& pa = im_->arrays;
+  const std::size_t uk = std::size_t(k);
+  double wdx[kMaxBatch], wdy[kMaxBatch], wzs[kMaxBatch];
+  double wv[6][kMaxBatch];
+  const green::WaveBatch wave{wv[0], wv[1], wv[2], wv[3], wv[4], wv[5]};
+  for (int m = 0; m < n; ++m) {
+    const std::size_t f = std::size_t(field[m]);
+    wdx[m] = pa.x[f] - pa.x[uk];
+    wdy[m] = pa.y[f] - pa.y[uk];
+    wzs[m] = std::min(pa.z[f] + pa.z[uk], 0.0);
+  }
+  c.g.wave->evaluate_wave_batch(n, wdx, wdy, wzs, c.g.nu, wave);
+  const green::FlatPanel& src = c.set.panels[uk];
+  const green::FlatPanel& img = c.set.images[uk];
+  // The per-entry rule (influence() as assemble_per_entry calls it) for entry m.
+  const auto near_entry = [&](int m) {
+    const green::FlatPanel& fp = c.set.panels[std::size_t(field[m])];
+    const bool polar = field[m] >= c.n_hull_panels && k >= c.n_hull_panels &&
+                       (fp.centroid - src.centroid).norm() < kPolarWaveRatio * src.radius;
+    if (polar) {
+      influence(fp.centroid, fp.normal, src, img, c.g, c.direct, out_s[m], out_d[m], true);
+      return;
+    }
+    std::complex<double> s, d;
+    influence(fp.centroid, fp.normal, src, img, c.rankine_only, c.direct, s, d);
+    const green::WaveGradient w = wave.get(m);
+    const std::complex<double> hx = w.h * wdx[m], hy = w.h * wdy[m];
+    const std::complex<double> wdn = c.direct ? -src.normal.x() * hx - src.normal.y() * hy + src.normal.z() * w.gz
+                                              : fp.normal.x() * hx + fp.normal.y() * hy + fp.normal.z() * w.gz;
+    out_s[m] = s + src.area * w.value;
+    out_d[m] = d + src.area * wdn;
+  };
+  int n4 = 0;
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (im_->vector_lanes) {
+    n4 = n - n % 4;
+    ColumnResults res;
+    far_column_avx2(pa, c.g.image_sign, c.direct, field, n4, k, wave, res);
+    for (int m = 0; m < n4; ++m) {
+      out_s[m] = {res.s_re[m], res.s_im[m]};
+      out_d[m] = {res.d_re[m], res.d_im[m]};
+    }
+    for (int m = 0; m < n4; m += 4)
+      for (int mask = res.near_mask[m / 4]; mask != 0; mask &= mask - 1) near_entry(m + __builtin_ctz(unsigned(mask)));
+  }
+#endif
+  for (int m = n4; m < n; ++m) near_entry(m);
+}
 
 }  // namespace abreast::bem

@@ -14,8 +14,12 @@
 // Per tile column the wave parts come from one DeepWaterGreen::evaluate_wave_batch call, and
 // the one-point pairs are computed 4 at a time in AVX2/FMA lanes when the CPU has them
 // (run-time check; the build stays baseline x86-64): same formulas, FMA round-off only.
+// ColumnInfluence does the same for the symmetric (block) assembly, one direction only.
 // Depends on: influence.hpp, panels.hpp, linalg.hpp (CMatrix).
 #pragma once
+
+#include <complex>
+#include <memory>
 
 #include "bem/influence.hpp"
 #include "bem/linalg.hpp"
@@ -37,5 +41,29 @@ bool pair_symmetric_applies(const GreenSetup& g);
 template <class T>
 void fill_pair_symmetric(const PanelSet& set, const GreenSetup& g, bool direct, int n_hull_panels, int n_rows,
                          int n_cols, CMatrix<T>& single, CMatrix<T>& dn);
+
+/// S and K/D of one source panel at a batch of field points, deep water at finite frequency
+/// (pair_symmetric_applies(g)): the per-entry kernel influence() for n ≤ kMaxBatch entries at
+/// once, as the symmetric (block) assembly needs them. The wave parts come from one
+/// evaluate_wave_batch call; the one-point pairs (beyond the Rankine tiers for the panel and
+/// its image) run 4 at a time in AVX2/FMA lanes when the CPU has them; the others, and the
+/// polar rule between close lid panels, go through influence(). Same numbers as influence()
+/// entry by entry to round-off. Thread-safe (const, stack buffers only).
+class ColumnInfluence {
+ public:
+  static constexpr int kMaxBatch = 32;
+  ColumnInfluence(const PanelSet& set, const GreenSetup& g, bool direct, int n_hull_panels);
+  ~ColumnInfluence();
+  ColumnInfluence(const ColumnInfluence&) = delete;
+  ColumnInfluence& operator=(const ColumnInfluence&) = delete;
+
+  /// out_s[m], out_d[m]: S and K (source) or D (direct) at the centroid of panel field[m]
+  /// (with its normal) of source panel k and its image, m < n ≤ kMaxBatch, without jump terms.
+  void operator()(const int* field, int n, int k, std::complex<double>* out_s, std::complex<double>* out_d) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> im_;
+};
 
 }  // namespace abreast::bem

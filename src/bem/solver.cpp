@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <mutex>
 #include <cmath>
 #include <stdexcept>
@@ -40,7 +41,7 @@ constexpr double kDirectLidRowWeight = 0.3;
 
 // Rows per OpenMP work item: the column panel's data is reused across the chunk and the
 // writes into the column-major blocks are contiguous.
-constexpr int kRowChunk = 16;
+constexpr int kRowChunk = 32;
 
 // A hull vertex may lie this fraction of the depth below z = −h (a mesh file's round-off).
 constexpr double kBedRelTolerance = 1e-6;
@@ -115,24 +116,39 @@ void assemble_per_entry(const PanelSet& set, const ProblemSymmetry& sym, const G
   for (int c = 0; c < ne; ++c)
     for (int e = 0; e < ne; ++e) chi[c][e] = ProblemSymmetry::character(c, e);
   const int n_chunks = (nr + kRowChunk - 1) / kRowChunk;
+  // Deep water at finite ω: each source panel's entries for the chunk's rows in one batch
+  // (wave parts batched, one-point pairs in vector lanes; assembly.hpp), else entry by entry.
+  std::unique_ptr<ColumnInfluence> column;
+  if (pair_symmetric_applies(green)) column = std::make_unique<ColumnInfluence>(set, green, direct, lid.n_hull_panels);
+  static_assert(kRowChunk <= ColumnInfluence::kMaxBatch);
 #pragma omp parallel for schedule(dynamic, 1)
   for (int chunk = 0; chunk < n_chunks; ++chunk) {
     const int r0 = chunk * kRowChunk;
     const int r1 = std::min(nr, r0 + kRowChunk);
+    int field[kRowChunk];
+    for (int r = r0; r < r1; ++r) field[r - r0] = sym.orbit[std::size_t(r)][0];
+    std::complex<double> col_s[4][kRowChunk], col_d[4][kRowChunk];
     std::complex<double> se[4], de[4];
     for (int s = 0; s < nc; ++s) {
       const std::array<int, 4>& orb_s = sym.orbit[std::size_t(s)];
+      if (column)
+        for (int e = 0; e < ne; ++e) (*column)(field, r1 - r0, orb_s[std::size_t(e)], col_s[e], col_d[e]);
       for (int r = r0; r < r1; ++r) {
-        const int pr = sym.orbit[std::size_t(r)][0];
-        const green::FlatPanel& field = set.panels[std::size_t(pr)];
+        const int pr = field[r - r0];
+        const green::FlatPanel& fp = set.panels[std::size_t(pr)];
         const bool lid_row = pr >= lid.n_hull_panels;
         for (int e = 0; e < ne; ++e) {
+          if (column) {
+            se[e] = col_s[e][r - r0];
+            de[e] = col_d[e][r - r0];
+            continue;
+          }
           const auto k = std::size_t(orb_s[std::size_t(e)]);
           const green::FlatPanel& src = set.panels[k];
           // Both on z = 0 and close: the wave part's singularity needs the polar rule.
           const bool polar = lid_row && int(k) >= lid.n_hull_panels && green.wave != nullptr &&
-                             (field.centroid - src.centroid).norm() < kPolarWaveRatio * src.radius;
-          influence(field.centroid, field.normal, src, set.images[k], green, direct, se[e], de[e], polar);
+                             (fp.centroid - src.centroid).norm() < kPolarWaveRatio * src.radius;
+          influence(fp.centroid, fp.normal, src, set.images[k], green, direct, se[e], de[e], polar);
         }
         for (int c = 0; c < ne; ++c) {
           std::complex<double> ss = 0, dd = 0;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <vector>
 
 #include "bem/assembly.hpp"
 #include "bem/influence.hpp"
@@ -95,6 +96,50 @@ TEST(PairSymmetricAssembly, EqualsPerEntryKernelBothFormulationsWithLids) {
       const double rel = compare(c, g, direct);
       std::printf("pair-symmetric vs per-entry, %d panels (%d lid), omega %.1f, %s: %.1e\n", c.all.size(),
                   c.all.size() - c.n_hull, omega, direct ? "direct" : "source", rel);
+      EXPECT_LE(rel, kRoundOff) << "omega " << omega << " direct " << direct;
+    }
+  }
+}
+
+// ColumnInfluence (the symmetric assembly's batches): every column j of the same two-body
+// case, the field points in batches of up to kMaxBatch rows in a scrambled order (the field
+// panels of a symmetric block are the orbit representatives, not consecutive indices), both
+// formulations, against influence() entry by entry; the lid rows and columns exercise the
+// polar rule. Criterion: round-off, as for the pair fill.
+TEST(ColumnInfluence, EqualsPerEntryKernelBothFormulationsWithLids) {
+  const Case c = two_bodies_with_lids();
+  const int n = c.all.size();
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) order[std::size_t(i)] = (i * 37) % n;  // 37 and n coprime: a permutation
+  ASSERT_NE(n % 37, 0);
+  const green::DeepWaterGreen wave;
+  for (double omega : {0.8, 3.0, 7.0}) {
+    GreenSetup g;
+    g.nu = omega * omega / 9.81;
+    g.wave = &wave;
+    for (bool direct : {false, true}) {
+      const ColumnInfluence column(c.all, g, direct, c.n_hull);
+      double max_diff = 0.0, max_entry = 0.0;
+      std::complex<double> s_col[ColumnInfluence::kMaxBatch], d_col[ColumnInfluence::kMaxBatch];
+      for (int j = 0; j < n; ++j) {
+        const green::FlatPanel& src = c.all.panels[std::size_t(j)];
+        for (int m0 = 0; m0 < n; m0 += 27) {  // batches of 27: groups of 4 and a remainder
+          const int nb = std::min(27, n - m0);
+          column(order.data() + m0, nb, j, s_col, d_col);
+          for (int m = 0; m < nb; ++m) {
+            const int i = order[std::size_t(m0 + m)];
+            const green::FlatPanel& field = c.all.panels[std::size_t(i)];
+            const bool polar = i >= c.n_hull && j >= c.n_hull &&
+                               (field.centroid - src.centroid).norm() < kPolarWaveRatio * src.radius;
+            std::complex<double> s, d;
+            influence(field.centroid, field.normal, src, c.all.images[std::size_t(j)], g, direct, s, d, polar);
+            max_entry = std::max({max_entry, std::abs(s), std::abs(d)});
+            max_diff = std::max({max_diff, std::abs(s - s_col[m]), std::abs(d - d_col[m])});
+          }
+        }
+      }
+      const double rel = max_diff / max_entry;
+      std::printf("column batches vs per-entry, omega %.1f, %s: %.1e\n", omega, direct ? "direct" : "source", rel);
       EXPECT_LE(rel, kRoundOff) << "omega " << omega << " direct " << direct;
     }
   }
