@@ -214,8 +214,9 @@ __attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, c
     const __m256d tier2 = _mm256_mul_pd(tier, tier);
     res.near_mask[k / 4] = _mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(d2, tier2, _CMP_LE_OQ),
                                                            _mm256_cmp_pd(d12, tier2, _CMP_LE_OQ)));
-    const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(d2));
-    const __m256d inv1 = _mm256_div_pd(one, _mm256_sqrt_pd(d12));
+    const __m256d t = _mm256_sqrt_pd(d2), t1 = _mm256_sqrt_pd(d12);
+    const __m256d q = _mm256_div_pd(one, _mm256_mul_pd(t, t1));  // 1/r and 1/r₁ from one reciprocal
+    const __m256d inv = _mm256_mul_pd(t1, q), inv1 = _mm256_mul_pd(t, q);
     const __m256d i3 = _mm256_mul_pd(_mm256_mul_pd(inv, inv), inv), i13 = _mm256_mul_pd(_mm256_mul_pd(inv1, inv1), inv1);
     const __m256d sum = _mm256_fmadd_pd(sgn, inv1, inv);
     const __m256d mk = _mm256_sub_pd(_mm256_setzero_pd(), k4);
@@ -340,8 +341,9 @@ __attribute__((target("avx2,fma"))) void far_column_avx2(const PanelArrays& pa, 
     const __m256d d2 = _mm256_fmadd_pd(dz, dz, R2), d12 = _mm256_fmadd_pd(dz1, dz1, R2);
     res.near_mask[m / 4] = _mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(d2, tier2, _CMP_LE_OQ),
                                                            _mm256_cmp_pd(d12, tier2, _CMP_LE_OQ)));
-    const __m256d inv = _mm256_div_pd(one, _mm256_sqrt_pd(d2));
-    const __m256d inv1 = _mm256_div_pd(one, _mm256_sqrt_pd(d12));
+    const __m256d t = _mm256_sqrt_pd(d2), t1 = _mm256_sqrt_pd(d12);
+    const __m256d q = _mm256_div_pd(one, _mm256_mul_pd(t, t1));  // 1/r and 1/r₁ from one reciprocal
+    const __m256d inv = _mm256_mul_pd(t1, q), inv1 = _mm256_mul_pd(t, q);
     const __m256d i3 = _mm256_mul_pd(_mm256_mul_pd(inv, inv), inv), i13 = _mm256_mul_pd(_mm256_mul_pd(inv1, inv1), inv1);
     const __m256d s_ij = _mm256_mul_pd(_mm256_mul_pd(mk, Aj), _mm256_fmadd_pd(sgn, inv1, inv));
     const __m256d ux = _mm256_mul_pd(dx, i3), uy = _mm256_mul_pd(dy, i3), uz = _mm256_mul_pd(dz, i3);

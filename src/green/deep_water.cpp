@@ -495,8 +495,22 @@ __attribute__((target("avx2,fma"))) bool wave4_avx2(const TableView& tv, const d
   const __m256d R = _mm256_sqrt_pd(R2);
   const __m256d r = _mm256_mul_pd(vnu, R);
   const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d inv_rho = _mm256_div_pd(one, rho);
   const __m256d ez = exp_neg4(a);
+  // The three logarithms (grid coordinates and the singular part) with one division.
+  const __m256d rpa = _mm256_add_pd(rho, a);
+  __m256d log_u, log_w, lg;
+  log4x3(_mm256_fmadd_pd(r, _mm256_set1_pd(1.0 / kRc), one), _mm256_fmadd_pd(a, _mm256_set1_pd(1.0 / kZc), one), rpa,
+         log_u, log_w, lg);
+  // 1/ρ, 1/R and 1/((ρ + a)(1 + ρ²)) from one reciprocal (R = 0 replaced by 1: the 1/R
+  // terms are masked there).
+  const __m256d opr = _mm256_fmadd_pd(rho, rho, one);
+  const __m256d R_pos = _mm256_cmp_pd(R, _mm256_setzero_pd(), _CMP_GT_OQ);
+  const __m256d Rs = _mm256_blendv_pd(one, R, R_pos);
+  const __m256d P = _mm256_mul_pd(rpa, opr), RsRho = _mm256_mul_pd(Rs, rho);
+  const __m256d q_all = _mm256_div_pd(one, _mm256_mul_pd(P, RsRho));
+  const __m256d inv_rho = _mm256_mul_pd(_mm256_mul_pd(P, Rs), q_all);
+  const __m256d inv_R = _mm256_mul_pd(_mm256_mul_pd(P, rho), q_all);
+  const __m256d inv_prod = _mm256_mul_pd(RsRho, q_all);
 
   // 1-D tables at r: per lane Σ w_q node_{k+q}, then transposed to (J₀, J₁, βY₀, (βY₀)').
   int k1[4];
@@ -518,12 +532,14 @@ __attribute__((target("avx2,fma"))) bool wave4_avx2(const TableView& tv, const d
   const __m256d y0b = _mm256_permute2f128_pd(t0, t2, 0x31), y0b_r = _mm256_permute2f128_pd(t1, t3, 0x31);
 
   // 2-D table: grid coordinates u(r), w(a) (table_stencils), 4 × 4 stencil per lane.
-  const __m256d cu = _mm256_fmadd_pd(
-      _mm256_set1_pd(kA), log4(_mm256_fmadd_pd(r, _mm256_set1_pd(1.0 / kRc), one)),
-      _mm256_div_pd(_mm256_mul_pd(_mm256_set1_pd(kCr), r), _mm256_fmadd_pd(r, _mm256_set1_pd(1.0 / kRm), one)));
-  const __m256d cw = _mm256_fmadd_pd(
-      _mm256_set1_pd(kA), log4(_mm256_fmadd_pd(a, _mm256_set1_pd(1.0 / kZc), one)),
-      _mm256_div_pd(_mm256_mul_pd(_mm256_set1_pd(kCz), a), _mm256_fmadd_pd(a, _mm256_set1_pd(1.0 / kZm), one)));
+  // kCr r/(1 + r/kRm) and kCz a/(1 + a/kZm) from one reciprocal.
+  const __m256d den_u = _mm256_fmadd_pd(r, _mm256_set1_pd(1.0 / kRm), one);
+  const __m256d den_w = _mm256_fmadd_pd(a, _mm256_set1_pd(1.0 / kZm), one);
+  const __m256d q_uw = _mm256_div_pd(one, _mm256_mul_pd(den_u, den_w));
+  const __m256d cu = _mm256_fmadd_pd(_mm256_set1_pd(kA), log_u,
+                                     _mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(kCr), r), _mm256_mul_pd(den_w, q_uw)));
+  const __m256d cw = _mm256_fmadd_pd(_mm256_set1_pd(kA), log_w,
+                                     _mm256_mul_pd(_mm256_mul_pd(_mm256_set1_pd(kCz), a), _mm256_mul_pd(den_u, q_uw)));
   int ir[4], iz[4];
   __m256d wr[4], wz[4];
   lagrange4_x4(stencil_x4(cu, tv.n_r, ir), wr);
@@ -553,10 +569,6 @@ __attribute__((target("avx2,fma"))) bool wave4_avx2(const TableView& tv, const d
   const __m256d T_r = _mm256_add_pd(_mm256_permute2f128_pd(t1, t3, 0x20), _mm256_permute2f128_pd(t1, t3, 0x31));
 
   // Singular part and window, as in kernel().
-  const __m256d rpa = _mm256_add_pd(rho, a);
-  const __m256d lg = log4(rpa);
-  const __m256d opr = _mm256_fmadd_pd(rho, rho, one);
-  const __m256d inv_prod = _mm256_div_pd(one, _mm256_mul_pd(rpa, opr));
   const __m256d q = _mm256_mul_pd(rpa, inv_prod);
   const __m256d dr = _mm256_mul_pd(r, inv_rho);
   const __m256d dlg = _mm256_mul_pd(_mm256_mul_pd(dr, opr), inv_prod);
@@ -573,7 +585,7 @@ __attribute__((target("avx2,fma"))) bool wave4_avx2(const TableView& tv, const d
   const double f = -nu * (1.0 / (4.0 * kPi)), f2 = f * nu;
   const __m256d vf2 = _mm256_set1_pd(f2);
   const __m256d im = _mm256_mul_pd(_mm256_set1_pd(2.0 * kPi), _mm256_mul_pd(ez, j0));
-  const __m256d c = _mm256_and_pd(_mm256_div_pd(vf2, R), _mm256_cmp_pd(R, _mm256_setzero_pd(), _CMP_GT_OQ));
+  const __m256d c = _mm256_and_pd(_mm256_mul_pd(vf2, inv_R), R_pos);
   out.v_re = _mm256_mul_pd(_mm256_set1_pd(2.0 * f), L);
   out.v_im = _mm256_mul_pd(_mm256_set1_pd(f), im);
   out.gz_re = _mm256_mul_pd(_mm256_set1_pd(2.0 * f2), _mm256_add_pd(L, inv_rho));

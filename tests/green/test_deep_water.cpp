@@ -1,7 +1,9 @@
 // Unit tests of the deep-water Green function (src/green/deep_water.hpp) and its special
 // functions: Struve by quadrature vs power series, Hankel asymptotics vs Boost, gradients vs
 // central differences, the free-surface condition, reciprocity and the ν → 0, ∞ limits.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -176,6 +178,12 @@ TEST(DeepWaterGreen, BatchEqualsOneByOne) {
   zs[9] = 0.0;          // both points on z = 0 (log-singular only at R = 0)
   std::vector<WaveGradient> batch(n);
   g.evaluate_wave_batch(n, dx.data(), dy.data(), zs.data(), nu, batch.data());
+  // The struct-of-arrays form: the same numbers.
+  std::vector<double> soa(6 * std::size_t(n));
+  const WaveBatch arrays{&soa[0], &soa[std::size_t(n)], &soa[2 * std::size_t(n)], &soa[3 * std::size_t(n)],
+                         &soa[4 * std::size_t(n)], &soa[5 * std::size_t(n)]};
+  g.evaluate_wave_batch(n, dx.data(), dy.data(), zs.data(), nu, arrays);
+  double worst = 0.0;
   for (int k = 0; k < n; ++k) {
     const auto i = std::size_t(k);
     const WaveGradient one = g.evaluate_wave(dx[i], dy[i], zs[i], nu);
@@ -183,7 +191,14 @@ TEST(DeepWaterGreen, BatchEqualsOneByOne) {
     EXPECT_LE(std::abs(batch[i].value - one.value), 1e-12 * scale) << k;
     EXPECT_LE(std::abs(batch[i].h - one.h), 1e-12 * scale) << k;
     EXPECT_LE(std::abs(batch[i].gz - one.gz), 1e-12 * scale) << k;
+    worst = std::max({worst, std::abs(batch[i].value - one.value) / scale, std::abs(batch[i].h - one.h) / scale,
+                      std::abs(batch[i].gz - one.gz) / scale});
+    const WaveGradient b = arrays.get(k);
+    EXPECT_EQ(b.value, batch[i].value) << k;
+    EXPECT_EQ(b.h, batch[i].h) << k;
+    EXPECT_EQ(b.gz, batch[i].gz) << k;
   }
+  std::printf("batch vs one by one: %.1e of the entry's size\n", worst);
 }
 
 }  // namespace
