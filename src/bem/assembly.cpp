@@ -183,6 +183,33 @@ bool cpu_has_avx2_fma() {
   return yes;
 }
 
+// The one-point rule's geometry for 4 pairs from x − c_j = (dx, dy, dz) and dz1 = z + ζ_j
+// (the image c̄_j): squared distances d2, d12, 1/r, 1/r₁ (one reciprocal for both),
+// u = (x − c_j)/r³ and v = (x − c̄_j)/r₁³.
+struct OnePoint4 {
+  __m256d d2, d12, inv, inv1, ux, uy, uz, vx, vy, vz;
+};
+__attribute__((target("avx2,fma"), always_inline)) inline OnePoint4 one_point4(__m256d dx, __m256d dy, __m256d dz,
+                                                                               __m256d dz1) {
+  OnePoint4 o;
+  const __m256d R2 = _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx));
+  o.d2 = _mm256_fmadd_pd(dz, dz, R2);
+  o.d12 = _mm256_fmadd_pd(dz1, dz1, R2);
+  const __m256d t = _mm256_sqrt_pd(o.d2), t1 = _mm256_sqrt_pd(o.d12);
+  const __m256d q = _mm256_div_pd(_mm256_set1_pd(1.0), _mm256_mul_pd(t, t1));
+  o.inv = _mm256_mul_pd(t1, q);
+  o.inv1 = _mm256_mul_pd(t, q);
+  const __m256d i3 = _mm256_mul_pd(_mm256_mul_pd(o.inv, o.inv), o.inv);
+  const __m256d i13 = _mm256_mul_pd(_mm256_mul_pd(o.inv1, o.inv1), o.inv1);
+  o.ux = _mm256_mul_pd(dx, i3);
+  o.uy = _mm256_mul_pd(dy, i3);
+  o.uz = _mm256_mul_pd(dz, i3);
+  o.vx = _mm256_mul_pd(dx, i13);
+  o.vy = _mm256_mul_pd(dy, i13);
+  o.vz = _mm256_mul_pd(dz1, i13);
+  return o;
+}
+
 // Groups of 4 consecutive rows in AVX2/FMA lanes (n a multiple of 4); see entry_pair() for the
 // formulas. w.get(k) is the wave part of pair (i0 + k, j).
 __attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, const Context& c, int i0, int j, int n,
@@ -193,7 +220,7 @@ __attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, c
   const __m256d njx = _mm256_set1_pd(pa.nx[uj]), njy = _mm256_set1_pd(pa.ny[uj]), njz = _mm256_set1_pd(pa.nz[uj]);
   const __m256d mjx = _mm256_set1_pd(pa.mx[uj]), mjy = _mm256_set1_pd(pa.my[uj]), mjz = _mm256_set1_pd(pa.mz[uj]);
   const __m256d Aj = _mm256_set1_pd(pa.area[uj]), rj = _mm256_set1_pd(pa.radius[uj]);
-  const __m256d one = _mm256_set1_pd(1.0), ratio = _mm256_set1_pd(kOnePointTier);
+  const __m256d ratio = _mm256_set1_pd(kOnePointTier);
   for (int k = 0; k < n; k += 4) {
     const std::size_t i = std::size_t(i0 + k);
     const __m256d cix = _mm256_loadu_pd(&pa.x[i]), ciy = _mm256_loadu_pd(&pa.y[i]);
@@ -207,22 +234,16 @@ __attribute__((target("avx2,fma"))) void far_pairs_avx2(const PanelArrays& pa, c
 
     const __m256d dx = _mm256_sub_pd(cix, cjx), dy = _mm256_sub_pd(ciy, cjy);
     const __m256d dz = _mm256_sub_pd(ciz, cjz), dz1 = _mm256_add_pd(ciz, cjz);
-    const __m256d R2 = _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx));
-    const __m256d d2 = _mm256_fmadd_pd(dz, dz, R2), d12 = _mm256_fmadd_pd(dz1, dz1, R2);
+    const OnePoint4 o = one_point4(dx, dy, dz, dz1);
     // Near: within the tier (× the larger radius) of the panel or of its image.
     const __m256d tier = _mm256_mul_pd(ratio, _mm256_max_pd(rj, _mm256_loadu_pd(&pa.radius[i])));
     const __m256d tier2 = _mm256_mul_pd(tier, tier);
-    res.near_mask[k / 4] = _mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(d2, tier2, _CMP_LE_OQ),
-                                                           _mm256_cmp_pd(d12, tier2, _CMP_LE_OQ)));
-    const __m256d t = _mm256_sqrt_pd(d2), t1 = _mm256_sqrt_pd(d12);
-    const __m256d q = _mm256_div_pd(one, _mm256_mul_pd(t, t1));  // 1/r and 1/r₁ from one reciprocal
-    const __m256d inv = _mm256_mul_pd(t1, q), inv1 = _mm256_mul_pd(t, q);
-    const __m256d i3 = _mm256_mul_pd(_mm256_mul_pd(inv, inv), inv), i13 = _mm256_mul_pd(_mm256_mul_pd(inv1, inv1), inv1);
-    const __m256d sum = _mm256_fmadd_pd(sgn, inv1, inv);
+    res.near_mask[k / 4] = _mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(o.d2, tier2, _CMP_LE_OQ),
+                                                           _mm256_cmp_pd(o.d12, tier2, _CMP_LE_OQ)));
+    const __m256d sum = _mm256_fmadd_pd(sgn, o.inv1, o.inv);
     const __m256d mk = _mm256_sub_pd(_mm256_setzero_pd(), k4);
     const __m256d s_ij = _mm256_mul_pd(_mm256_mul_pd(mk, Aj), sum), s_ji = _mm256_mul_pd(_mm256_mul_pd(mk, Ai), sum);
-    const __m256d ux = _mm256_mul_pd(dx, i3), uy = _mm256_mul_pd(dy, i3), uz = _mm256_mul_pd(dz, i3);
-    const __m256d vx = _mm256_mul_pd(dx, i13), vy = _mm256_mul_pd(dy, i13), vz = _mm256_mul_pd(dz1, i13);
+    const __m256d ux = o.ux, uy = o.uy, uz = o.uz, vx = o.vx, vy = o.vy, vz = o.vz;
     const __m256d hx_re = _mm256_mul_pd(h_re, dx), hx_im = _mm256_mul_pd(h_im, dx);
     const __m256d hy_re = _mm256_mul_pd(h_re, dy), hy_im = _mm256_mul_pd(h_im, dy);
     // a·(hx, hy, gz) for a = n_i and a = (−n_x, −n_y, n_z) of n_j.
@@ -331,23 +352,17 @@ __attribute__((target("avx2,fma"))) void far_column_avx2(const PanelArrays& pa, 
   const __m256d Aj = _mm256_set1_pd(pa.area[uk]);
   const double tier = kOnePointTier * pa.radius[uk];
   const __m256d tier2 = _mm256_set1_pd(tier * tier);
-  const __m256d one = _mm256_set1_pd(1.0), mk = _mm256_set1_pd(-kInv4Pi);
+  const __m256d mk = _mm256_set1_pd(-kInv4Pi);
   for (int m = 0; m < n; m += 4) {
     const int* r = field + m;
     const __m256d dx = _mm256_sub_pd(gather4(pa.x, r), cjx), dy = _mm256_sub_pd(gather4(pa.y, r), cjy);
     const __m256d ciz = gather4(pa.z, r);
     const __m256d dz = _mm256_sub_pd(ciz, cjz), dz1 = _mm256_add_pd(ciz, cjz);
-    const __m256d R2 = _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx));
-    const __m256d d2 = _mm256_fmadd_pd(dz, dz, R2), d12 = _mm256_fmadd_pd(dz1, dz1, R2);
-    res.near_mask[m / 4] = _mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(d2, tier2, _CMP_LE_OQ),
-                                                           _mm256_cmp_pd(d12, tier2, _CMP_LE_OQ)));
-    const __m256d t = _mm256_sqrt_pd(d2), t1 = _mm256_sqrt_pd(d12);
-    const __m256d q = _mm256_div_pd(one, _mm256_mul_pd(t, t1));  // 1/r and 1/r₁ from one reciprocal
-    const __m256d inv = _mm256_mul_pd(t1, q), inv1 = _mm256_mul_pd(t, q);
-    const __m256d i3 = _mm256_mul_pd(_mm256_mul_pd(inv, inv), inv), i13 = _mm256_mul_pd(_mm256_mul_pd(inv1, inv1), inv1);
-    const __m256d s_ij = _mm256_mul_pd(_mm256_mul_pd(mk, Aj), _mm256_fmadd_pd(sgn, inv1, inv));
-    const __m256d ux = _mm256_mul_pd(dx, i3), uy = _mm256_mul_pd(dy, i3), uz = _mm256_mul_pd(dz, i3);
-    const __m256d vx = _mm256_mul_pd(dx, i13), vy = _mm256_mul_pd(dy, i13), vz = _mm256_mul_pd(dz1, i13);
+    const OnePoint4 o = one_point4(dx, dy, dz, dz1);
+    res.near_mask[m / 4] = _mm256_movemask_pd(_mm256_or_pd(_mm256_cmp_pd(o.d2, tier2, _CMP_LE_OQ),
+                                                           _mm256_cmp_pd(o.d12, tier2, _CMP_LE_OQ)));
+    const __m256d s_ij = _mm256_mul_pd(_mm256_mul_pd(mk, Aj), _mm256_fmadd_pd(sgn, o.inv1, o.inv));
+    const __m256d ux = o.ux, uy = o.uy, uz = o.uz, vx = o.vx, vy = o.vy, vz = o.vz;
     const __m256d v_re = _mm256_loadu_pd(w.value_re + m), v_im = _mm256_loadu_pd(w.value_im + m);
     const __m256d h_re = _mm256_loadu_pd(w.h_re + m), h_im = _mm256_loadu_pd(w.h_im + m);
     const __m256d gz_re = _mm256_loadu_pd(w.gz_re + m), gz_im = _mm256_loadu_pd(w.gz_im + m);

@@ -13,19 +13,22 @@ namespace abreast::green {
 
 #define ABREAST_AVX2 __attribute__((target("avx2,fma"), always_inline)) inline
 
-// ln x for normal x > 0, as fast_log(). The exponent e is read from the bits of
-// x − √½·2^e shifted by the bias (AVX2 has no 64-bit arithmetic shift): eb = e + 1023 ≥ 0.
-ABREAST_AVX2 __m256d log4(__m256d x) {
+// x = m 2^e with m ∈ [√½, √2): m and e (as a double) for normal x > 0. The exponent is read
+// from the bits of x − √½·2^e shifted by the bias (AVX2 has no 64-bit arithmetic shift):
+// eb = e + 1023 ≥ 0.
+ABREAST_AVX2 void log_reduce4(__m256d x, __m256d& m, __m256d& e) {
   const __m256i bits = _mm256_castpd_si256(x);
   const __m256i bias = _mm256_set1_epi64x(1023ll << 52);
   const __m256i t = _mm256_add_epi64(_mm256_sub_epi64(bits, _mm256_set1_epi64x(0x3FE6A09E667F3BCDll)), bias);
   const __m256i eb = _mm256_srli_epi64(t, 52);
-  const __m256d m = _mm256_castsi256_pd(_mm256_add_epi64(_mm256_sub_epi64(bits, _mm256_slli_epi64(eb, 52)), bias));
-  const __m256d de =
-      _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(eb, _mm256_set1_epi64x(0x4330000000000000ll))),
+  m = _mm256_castsi256_pd(_mm256_add_epi64(_mm256_sub_epi64(bits, _mm256_slli_epi64(eb, 52)), bias));
+  e = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(eb, _mm256_set1_epi64x(0x4330000000000000ll))),
                     _mm256_set1_pd(4503599627370496.0 + 1023.0));
-  const __m256d one = _mm256_set1_pd(1.0);
-  const __m256d s = _mm256_div_pd(_mm256_sub_pd(m, one), _mm256_add_pd(m, one));
+}
+
+// ln(m 2^e) from s = (m − 1)/(m + 1) and e: 2 atanh(s) by its series to s¹⁷ + e ln 2
+// (fast_log.hpp's log_of_reduced in lanes).
+ABREAST_AVX2 __m256d log_series4(__m256d s, __m256d e) {
   const __m256d s2 = _mm256_mul_pd(s, s);
   __m256d p = _mm256_fmadd_pd(s2, _mm256_set1_pd(1.0 / 17.0), _mm256_set1_pd(1.0 / 15.0));
   p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 13.0));
@@ -34,52 +37,35 @@ ABREAST_AVX2 __m256d log4(__m256d x) {
   p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 7.0));
   p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 5.0));
   p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 3.0));
-  p = _mm256_fmadd_pd(p, s2, one);
+  p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0));
   constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
-  const __m256d lo = _mm256_fmadd_pd(de, _mm256_set1_pd(kLn2Lo), _mm256_mul_pd(_mm256_add_pd(s, s), p));
-  return _mm256_fmadd_pd(de, _mm256_set1_pd(kLn2Hi), lo);
+  const __m256d lo = _mm256_fmadd_pd(e, _mm256_set1_pd(kLn2Lo), _mm256_mul_pd(_mm256_add_pd(s, s), p));
+  return _mm256_fmadd_pd(e, _mm256_set1_pd(kLn2Hi), lo);
+}
+
+// ln x for normal x > 0, as fast_log().
+ABREAST_AVX2 __m256d log4(__m256d x) {
+  __m256d m, e;
+  log_reduce4(x, m, e);
+  const __m256d one = _mm256_set1_pd(1.0);
+  return log_series4(_mm256_div_pd(_mm256_sub_pd(m, one), _mm256_add_pd(m, one)), e);
 }
 
 // ln x, ln y, ln z with one division for the three reductions s = (m − 1)/(m + 1): with
 // p = m + 1, 1/(p_x p_y p_z) gives each s by two products (p ∈ [1.7, 2.5]: no overflow).
 // Same series as log4; the shared reciprocal changes the result by a few ulp.
 ABREAST_AVX2 void log4x3(__m256d x, __m256d y, __m256d z, __m256d& lx, __m256d& ly, __m256d& lz) {
-  const __m256i bias = _mm256_set1_epi64x(1023ll << 52);
-  const __m256i sqrt_half = _mm256_set1_epi64x(0x3FE6A09E667F3BCDll);
   const __m256d one = _mm256_set1_pd(1.0);
-  __m256d m[3], de[3];
-  const __m256d in[3] = {x, y, z};
-  for (int k = 0; k < 3; ++k) {
-    const __m256i bits = _mm256_castpd_si256(in[k]);
-    const __m256i eb = _mm256_srli_epi64(_mm256_add_epi64(_mm256_sub_epi64(bits, sqrt_half), bias), 52);
-    m[k] = _mm256_castsi256_pd(_mm256_add_epi64(_mm256_sub_epi64(bits, _mm256_slli_epi64(eb, 52)), bias));
-    de[k] = _mm256_sub_pd(_mm256_castsi256_pd(_mm256_or_si256(eb, _mm256_set1_epi64x(0x4330000000000000ll))),
-                          _mm256_set1_pd(4503599627370496.0 + 1023.0));
-  }
-  const __m256d p0 = _mm256_add_pd(m[0], one), p1 = _mm256_add_pd(m[1], one), p2 = _mm256_add_pd(m[2], one);
-  const __m256d p12 = _mm256_mul_pd(p1, p2);
-  const __m256d q = _mm256_div_pd(one, _mm256_mul_pd(p0, p12));
-  const __m256d s[3] = {_mm256_mul_pd(_mm256_sub_pd(m[0], one), _mm256_mul_pd(p12, q)),
-                        _mm256_mul_pd(_mm256_sub_pd(m[1], one), _mm256_mul_pd(_mm256_mul_pd(p0, p2), q)),
-                        _mm256_mul_pd(_mm256_sub_pd(m[2], one), _mm256_mul_pd(_mm256_mul_pd(p0, p1), q))};
-  __m256d out[3];
-  constexpr double kLn2Hi = 6.93147180369123816490e-01, kLn2Lo = 1.90821492927058770002e-10;
-  for (int k = 0; k < 3; ++k) {
-    const __m256d s2 = _mm256_mul_pd(s[k], s[k]);
-    __m256d p = _mm256_fmadd_pd(s2, _mm256_set1_pd(1.0 / 17.0), _mm256_set1_pd(1.0 / 15.0));
-    p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 13.0));
-    p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 11.0));
-    p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 9.0));
-    p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 7.0));
-    p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 5.0));
-    p = _mm256_fmadd_pd(p, s2, _mm256_set1_pd(1.0 / 3.0));
-    p = _mm256_fmadd_pd(p, s2, one);
-    const __m256d lo = _mm256_fmadd_pd(de[k], _mm256_set1_pd(kLn2Lo), _mm256_mul_pd(_mm256_add_pd(s[k], s[k]), p));
-    out[k] = _mm256_fmadd_pd(de[k], _mm256_set1_pd(kLn2Hi), lo);
-  }
-  lx = out[0];
-  ly = out[1];
-  lz = out[2];
+  __m256d mx, ex, my, ey, mz, ez;
+  log_reduce4(x, mx, ex);
+  log_reduce4(y, my, ey);
+  log_reduce4(z, mz, ez);
+  const __m256d px = _mm256_add_pd(mx, one), py = _mm256_add_pd(my, one), pz = _mm256_add_pd(mz, one);
+  const __m256d pyz = _mm256_mul_pd(py, pz);
+  const __m256d q = _mm256_div_pd(one, _mm256_mul_pd(px, pyz));
+  lx = log_series4(_mm256_mul_pd(_mm256_sub_pd(mx, one), _mm256_mul_pd(pyz, q)), ex);
+  ly = log_series4(_mm256_mul_pd(_mm256_sub_pd(my, one), _mm256_mul_pd(_mm256_mul_pd(px, pz), q)), ey);
+  lz = log_series4(_mm256_mul_pd(_mm256_sub_pd(mz, one), _mm256_mul_pd(_mm256_mul_pd(px, py), q)), ez);
 }
 
 // e^{−a} for a ≥ 0, as fast_exp_neg(): k = round(−a/ln 2) by the 1.5·2^52 trick, whose low
