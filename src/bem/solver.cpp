@@ -141,14 +141,14 @@ void assemble_per_entry(const PanelSet& set, const ProblemSymmetry& sym, const G
           if (column) {
             se[e] = col_s[e][r - r0];
             de[e] = col_d[e][r - r0];
-            continue;
+          } else {
+            const auto k = std::size_t(orb_s[std::size_t(e)]);
+            const green::FlatPanel& src = set.panels[k];
+            // Both on z = 0 and close: the wave part's singularity needs the polar rule.
+            const bool polar = lid_row && int(k) >= lid.n_hull_panels && green.wave != nullptr &&
+                               (fp.centroid - src.centroid).norm() < kPolarWaveRatio * src.radius;
+            influence(fp.centroid, fp.normal, src, set.images[k], green, direct, se[e], de[e], polar);
           }
-          const auto k = std::size_t(orb_s[std::size_t(e)]);
-          const green::FlatPanel& src = set.panels[k];
-          // Both on z = 0 and close: the wave part's singularity needs the polar rule.
-          const bool polar = lid_row && int(k) >= lid.n_hull_panels && green.wave != nullptr &&
-                             (fp.centroid - src.centroid).norm() < kPolarWaveRatio * src.radius;
-          influence(fp.centroid, fp.normal, src, set.images[k], green, direct, se[e], de[e], polar);
         }
         for (int c = 0; c < ne; ++c) {
           std::complex<double> ss = 0, dd = 0;
