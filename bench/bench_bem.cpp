@@ -115,6 +115,8 @@ mesh::Mesh hemisphere_with_about(int n) {
 // panels), asm_solve_over_lu = (assembly + solves) / LU (target ≤ 0.5), and peak memory
 // against the two complex N × N matrices (2 × 16 N² bytes).
 // Third argument: 1 = with the waterplane lid (N = hull + lid panels), for information.
+// Fourth argument: 1 = precision: single (complex float matrices and cgetrf; the ratio is still
+// taken against the double zgetrf).
 void BM_FrequencyFull(benchmark::State& state) {
   const int n_target = int(state.range(0));
   const int threads = int(state.range(1));
@@ -123,6 +125,8 @@ void BM_FrequencyFull(benchmark::State& state) {
   bem::SolverOptions opt;
   opt.use_symmetry = false;
   opt.irregular_frequency_lid = state.range(2) != 0;
+  const bool single = state.range(3) != 0;
+  if (single) opt.precision = bem::Precision::single_precision;
   const bem::Solver solver({body("hemisphere", hemisphere_with_about(n_target), Eigen::Vector3d::Zero())},
                            bem::Environment{}, opt);
   const int n = solver.n_panels() + solver.n_lid_panels();
@@ -140,7 +144,7 @@ void BM_FrequencyFull(benchmark::State& state) {
   state.counters["ratio"] = t.total / lu_alone;
   state.counters["asm_solve_over_lu"] = (t.assembly + t.solution) / t.factorisation;
   state.counters["peak_rss_MB"] = rss;
-  state.counters["matrices_MB"] = 2.0 * 16.0 * double(n) * double(n) / (1024.0 * 1024.0);
+  state.counters["matrices_MB"] = (single ? 8.0 : 16.0) * 2.0 * double(n) * double(n) / (1024.0 * 1024.0);
 }
 
 // zgetrf alone, for the record (BM_FrequencyFull measures it beside each solve).
@@ -209,14 +213,14 @@ void BM_TwoBarges(benchmark::State& state) {
 
 // The issue-3 table: median of 5 (500-2000 panels) and 3 (4000) repetitions, 1 and 2 threads.
 BENCHMARK(BM_FrequencyFull)
-    ->ArgsProduct({{500, 1000, 2000}, {1, 2}, {0}})
+    ->ArgsProduct({{500, 1000, 2000}, {1, 2}, {0}, {0}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->Repetitions(5)
     ->ReportAggregatesOnly(true)
     ->UseRealTime();
 BENCHMARK(BM_FrequencyFull)
-    ->ArgsProduct({{4000}, {1, 2}, {0}})
+    ->ArgsProduct({{4000}, {1, 2}, {0}, {0}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->Repetitions(3)
@@ -224,8 +228,16 @@ BENCHMARK(BM_FrequencyFull)
     ->UseRealTime();
 // With the waterplane lid (the default of SolverOptions): 2000 hull panels + the lid.
 BENCHMARK(BM_FrequencyFull)
-    ->Args({2000, 1, 1})
-    ->Args({2000, 2, 1})
+    ->Args({2000, 1, 1, 0})
+    ->Args({2000, 2, 1, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true)
+    ->UseRealTime();
+// precision: single, for its speed against double (its accuracy: test_bem_unit SinglePrecision*).
+BENCHMARK(BM_FrequencyFull)
+    ->ArgsProduct({{1000, 2000, 4000}, {1, 2}, {0}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)
     ->Repetitions(3)

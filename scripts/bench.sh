@@ -23,11 +23,12 @@ if [ "$WHAT" = frequency ]; then
 import json, sys
 rows = [b for b in json.load(open(sys.argv[1]))["benchmarks"] if b.get("aggregate_name") == "median"]
 print("\nmedians (wall clock); ratio = (assembly + LU + solves) / zgetrf alone at the same N and threads")
-print(f"{'panels':>7} {'lid':>4} {'N':>6} {'thr':>4} {'assembly s':>11} {'LU s':>8} {'solves s':>9} {'total s':>8} "
+print(f"{'panels':>7} {'lid':>4} {'prec':>6} {'N':>6} {'thr':>4} {'assembly s':>11} {'LU s':>8} {'solves s':>9} {'total s':>8} "
       f"{'zgetrf s':>9} {'ratio':>6} {'(asm+sol)/LU':>13} {'peak MB':>8} {'2 mat MB':>9}")
 for b in rows:
     lid = b["name"].split("/")[3]
-    print(f"{int(b['panels']):7d} {lid:>4} {int(b['unknowns']):6d} {int(b['threads']):4d} {b['assembly_s']:11.4f} "
+    prec = "single" if b["name"].split("/")[4] == "1" else "double"
+    print(f"{int(b['panels']):7d} {lid:>4} {prec:>6} {int(b['unknowns']):6d} {int(b['threads']):4d} {b['assembly_s']:11.4f} "
           f"{b['lu_s']:8.4f} {b['solve_s']:9.4f} {b['total_s']:8.4f} {b['zgetrf_s']:9.4f} {b['ratio']:6.2f} "
           f"{b['asm_solve_over_lu']:13.2f} {b['peak_rss_MB']:8.0f} {b['matrices_MB']:9.0f}")
 PY
