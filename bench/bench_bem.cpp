@@ -226,17 +226,11 @@ BENCHMARK(BM_FrequencyFull)
     ->Repetitions(3)
     ->ReportAggregatesOnly(true)
     ->UseRealTime();
-// With the waterplane lid (the default of SolverOptions): 2000 hull panels + the lid.
+// With the waterplane lid (the default of SolverOptions): 2000 hull panels + the lid; and
+// precision: single, for its speed against double (its accuracy: test_bem_unit SinglePrecision*).
 BENCHMARK(BM_FrequencyFull)
     ->Args({2000, 1, 1, 0})
     ->Args({2000, 2, 1, 0})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1)
-    ->Repetitions(3)
-    ->ReportAggregatesOnly(true)
-    ->UseRealTime();
-// precision: single, for its speed against double (its accuracy: test_bem_unit SinglePrecision*).
-BENCHMARK(BM_FrequencyFull)
     ->ArgsProduct({{1000, 2000, 4000}, {1, 2}, {0}, {1}})
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1)

@@ -6,7 +6,8 @@
 # `bash scripts/bench.sh BUILD frequency`: only the unsymmetric frequency solve of issue 3
 # (bench_bem BM_FrequencyFull: 500-4000 panels, 1 and 2 threads, zgetrf timed beside each
 # solve) and the Green-function evaluations (bench_green), then the table of
-# total/zgetrf per size and thread count (docs/performance_bem.md). About 2-3 minutes idle.
+# total/zgetrf per size and thread count, double and single precision (docs/performance_bem.md).
+# About 3-4 minutes idle.
 set -euo pipefail
 BUILD=${1:-build}
 WHAT=${2:-all}
