@@ -1,6 +1,8 @@
 // Pair-symmetric influence-matrix fill (assembly.hpp).
 #include "bem/assembly.hpp"
 
+#include "green/avx2_math.hpp"
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #endif
@@ -178,11 +180,6 @@ struct FarResults {
 };
 
 #if defined(__x86_64__) && defined(__GNUC__)
-bool cpu_has_avx2_fma() {
-  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return yes;
-}
-
 // The one-point rule's geometry for 4 pairs from x − c_j = (dx, dy, dz) and dz1 = z + ζ_j
 // (the image c̄_j): squared distances d2, d12, 1/r, 1/r₁ (one reciprocal for both),
 // u = (x − c_j)/r³ and v = (x − c̄_j)/r₁³.
@@ -390,8 +387,6 @@ __attribute__((target("avx2,fma"))) void far_column_avx2(const PanelArrays& pa, 
     _mm256_storeu_pd(res.d_im + m, _mm256_mul_pd(Aj, w_im));
   }
 }
-#else
-bool cpu_has_avx2_fma() { return false; }
 #endif
 
 }  // namespace
@@ -415,7 +410,7 @@ void fill_pair_symmetric(const PanelSet& set, const GreenSetup& g, bool direct, 
   // Rows beyond n_cols (direct formulation's lid rows) have no transposed partner.
   const int n_extra = n_rows - n_cols;
   // The one-point pairs in AVX2/FMA lanes when the CPU has them (checked at run time).
-  const bool vector_lanes = cpu_has_avx2_fma();
+  const bool vector_lanes = green::cpu_has_avx2_fma();
   const PanelArrays arrays(set);
   // The pairs (i, j) within the one-point tier (and the rows left over from the groups of 4):
   // by entry_pair(), or both entries by the per-entry kernel for a close lid pair (polar wave rule).
@@ -486,7 +481,7 @@ struct ColumnInfluence::Impl {
   PanelArrays arrays;
   bool vector_lanes;
   Impl(const PanelSet& set, const GreenSetup& g, bool direct, int n_hull_panels)
-      : c{set, g, g, direct, n_hull_panels}, arrays(set), vector_lanes(cpu_has_avx2_fma()) {
+      : c{set, g, g, direct, n_hull_panels}, arrays(set), vector_lanes(green::cpu_has_avx2_fma()) {
     c.rankine_only.wave = nullptr;
   }
 };

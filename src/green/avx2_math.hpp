@@ -1,5 +1,6 @@
 // ln x and e^{−a} in four AVX2/FMA lanes, for the vectorised Green-function kernels
-// (deep_water.cpp, rankine.cpp): the same reductions and series as fast_log.hpp's scalar
+// (deep_water.cpp, rankine.cpp), and the run-time check that chooses them (also the BEM
+// assembly's, bem/assembly.cpp): the same reductions and series as fast_log.hpp's scalar
 // logarithm (2 ulp) and deep_water.cpp's e^{−a}. The functions carry target("avx2,fma") and are
 // always inlined, so they may only be called from functions compiled for that target, which
 // the callers choose at run time (__builtin_cpu_supports); the build stays baseline x86-64.
@@ -8,7 +9,24 @@
 
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
+#endif
 
+namespace abreast::green {
+
+/// Whether this CPU runs AVX2 and FMA (checked once): the vector-lane code paths are taken
+/// only then; other CPUs run the scalar ones.
+inline bool cpu_has_avx2_fma() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return yes;
+#else
+  return false;
+#endif
+}
+
+}  // namespace abreast::green
+
+#if defined(__x86_64__) && defined(__GNUC__)
 namespace abreast::green {
 
 #define ABREAST_AVX2 __attribute__((target("avx2,fma"), always_inline)) inline

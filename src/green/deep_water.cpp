@@ -621,11 +621,6 @@ __attribute__((target("avx2,fma"))) void store_wave4(const Wave4& w, const WaveB
 
 #undef ABREAST_AVX2
 
-bool cpu_has_avx2_fma() {
-  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return yes;
-}
-
 }  // namespace
 #endif
 

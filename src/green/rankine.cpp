@@ -209,11 +209,6 @@ RankineIntegral rankine_panel_far_scalar(const Vector3d& x, const FlatPanel& pan
 #if defined(__x86_64__) && defined(__GNUC__)
 namespace {
 
-bool cpu_has_avx2_fma() {
-  static const bool yes = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-  return yes;
-}
-
 // (Σ a, Σ b, Σ c, Σ d) over the four lanes of each.
 __attribute__((target("avx2,fma"), always_inline)) inline __m256d lane_sums(__m256d a, __m256d b, __m256d c,
                                                                             __m256d d) {

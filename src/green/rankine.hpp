@@ -45,17 +45,17 @@ struct FlatPanel {
   // vertex / edge / quadrature point (the vector lanes of rankine.cpp load them as they are).
   // A triangle's element 3 repeats vertex 0, with a zero-length edge and a zero-weight point
   // at the centroid.
-  alignas(32) std::array<double, 4> plane_x{};  ///< m; vertices projected on the mean plane
-  alignas(32) std::array<double, 4> plane_y{};
-  alignas(32) std::array<double, 4> plane_z{};
-  alignas(32) std::array<double, 4> edge_nx{};  ///< outward in-plane unit normal of edge k → k+1
-  alignas(32) std::array<double, 4> edge_ny{};
-  alignas(32) std::array<double, 4> edge_nz{};
-  alignas(32) std::array<double, 4> edge_length{};  ///< m; 0 for a collapsed edge
-  alignas(32) std::array<double, 4> quad_x{};   ///< m; the few-point rule's points
-  alignas(32) std::array<double, 4> quad_y{};
-  alignas(32) std::array<double, 4> quad_z{};
-  alignas(32) std::array<double, 4> quad_w{};   ///< m², summing to the area
+  std::array<double, 4> plane_x{};  ///< m; vertices projected on the mean plane
+  std::array<double, 4> plane_y{};
+  std::array<double, 4> plane_z{};
+  std::array<double, 4> edge_nx{};  ///< outward in-plane unit normal of edge k → k+1
+  std::array<double, 4> edge_ny{};
+  std::array<double, 4> edge_nz{};
+  std::array<double, 4> edge_length{};  ///< m; 0 for a collapsed edge
+  std::array<double, 4> quad_x{};   ///< m; the few-point rule's points
+  std::array<double, 4> quad_y{};
+  std::array<double, 4> quad_z{};
+  std::array<double, 4> quad_w{};   ///< m², summing to the area
 };
 
 /// Panel from its vertices (3 or 4, counter-clockwise about the wanted normal): the normal
