@@ -110,9 +110,9 @@ std::vector<double> parse_frequencies(const YamlReader& y, const YAML::Node& nod
   std::vector<double> omegas;
   YAML::Node list = node;
   if (node.IsMap()) {
-    y.check_keys(node, "frequencies", {"start", "stop", "step", "list"});
+    y.check_keys(node, "frequencies", {"start", "stop", "step", "list", "include"});
     if (node["list"]) {
-      if (node["start"] || node["stop"] || node["step"]) {
+      if (node["start"] || node["stop"] || node["step"] || node["include"]) {
         throw InputError(y.where(node), "frequencies has both list and start/stop/step", "one of the two forms");
       }
       list = node["list"];
@@ -133,6 +133,16 @@ std::vector<double> parse_frequencies(const YamlReader& y, const YAML::Node& nod
       }
       if (count > 100000) throw InputError(y.where(node), "more than 100000 frequencies", "a smaller range");
       for (long i = 0; i <= count; ++i) omegas.push_back(start + static_cast<double>(i) * step);
+      // `include: [0, inf]`: the limits (or other frequencies) beside the range, e.g. A(∞)
+      // for the time domain.
+      if (const YAML::Node inc = node["include"]) {
+        y.expect_sequence(inc, "frequencies.include");
+        for (const auto& item : inc) {
+          const double w = y.to_double(item, "frequencies.include", true);
+          if (w < 0) throw InputError(y.where(item), fmt::format("frequency {} rad/s", w), "a frequency >= 0 (or inf)");
+          omegas.push_back(w);
+        }
+      }
       return omegas;
     }
   }

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "io/force_yaml.hpp"
+#include "io/scenario_floating.hpp"
 #include "io/yaml_util.hpp"
 
 namespace abreast::io {
@@ -22,6 +23,7 @@ constexpr double kUnitTol = 1e-6;  // |axis| = 1 within this
 struct Parser {
   const YamlReader& y;
   mbd::Model& model;
+  FloatingScenario* floating = nullptr;  // with `hydrodynamics`
 
   std::string item(const std::string& list, std::size_t i) const { return list + "[" + std::to_string(i) + "]"; }
 
@@ -99,30 +101,44 @@ struct Parser {
     for (std::size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       const std::string ctx = item("bodies", i);
-      y.check_keys(n, ctx, {"name", "mass", "inertia", "position", "euler_deg", "quaternion", "velocity",
-                            "angular_velocity"});
+      std::vector<std::string> keys = {"name", "mass", "inertia", "position", "euler_deg", "quaternion", "velocity",
+                                       "angular_velocity"};
+      if (floating) keys.insert(keys.end(), {"hydrodynamic_body", "viscous_damping"});
+      y.check_keys(n, ctx, keys);
       mbd::Body b;
       b.name = y.required_string(n, "name", ctx);
       if (b.name == "ground" || !names.insert(b.name).second)
         throw InputError(y.where(n["name"]), "body name '" + b.name + "' in " + ctx + " is taken",
                          "a unique name other than 'ground'");
-      b.mass = y.required_double(n, "mass", ctx);
-      if (!(b.mass > 0.0)) throw InputError(y.where(n["mass"]), "key 'mass' in " + ctx + " is not positive", "kg > 0");
-      const YAML::Node I = y.required(n, "inertia", ctx);
-      const std::string iw = YamlReader::key_in("inertia", ctx);
-      if (I.IsSequence() && I.size() == 3 && I[0].IsSequence()) {
-        const auto rows = y.to_matrix(I, iw, 3);
-        for (int r = 0; r < 3; ++r)
-          for (int c = 0; c < 3; ++c) b.inertia(r, c) = rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
-      } else {
-        const Vec3 d = y.to_vector3(I, iw);
-        b.inertia = d.asDiagonal();
+      // A floating body takes mass, inertia and position from the database unless given.
+      const bool hydro_body = floating && y.optional(n, "hydrodynamic_body").IsDefined();
+      if (hydro_body) {
+        floating_body_defaults(y, *floating, n, ctx, static_cast<int>(i), b);
+      } else if (floating && y.optional(n, "viscous_damping").IsDefined()) {
+        throw InputError(y.where(n["viscous_damping"]), "key 'viscous_damping' in " + ctx + " without hydrodynamic_body",
+                         "viscous damping on a floating body (one with hydrodynamic_body)");
       }
-      if ((b.inertia - b.inertia.transpose()).norm() > 1e-9 * b.inertia.norm() ||
-          Eigen::LLT<mbd::Mat3>(b.inertia).info() != Eigen::Success)
-        throw InputError(y.where(I), iw + " is not symmetric positive definite",
-                         "positive principal moments or an SPD 3×3 matrix, kg·m²");
-      b.position = y.required_vector3(n, "position", ctx);
+      if (!hydro_body || y.optional(n, "mass").IsDefined()) {
+        b.mass = y.required_double(n, "mass", ctx);
+        if (!(b.mass > 0.0)) throw InputError(y.where(n["mass"]), "key 'mass' in " + ctx + " is not positive", "kg > 0");
+      }
+      if (!hydro_body || y.optional(n, "inertia").IsDefined()) {
+        const YAML::Node I = y.required(n, "inertia", ctx);
+        const std::string iw = YamlReader::key_in("inertia", ctx);
+        if (I.IsSequence() && I.size() == 3 && I[0].IsSequence()) {
+          const auto rows = y.to_matrix(I, iw, 3);
+          for (int r = 0; r < 3; ++r)
+            for (int c = 0; c < 3; ++c) b.inertia(r, c) = rows[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+        } else {
+          const Vec3 d = y.to_vector3(I, iw);
+          b.inertia = d.asDiagonal();
+        }
+        if ((b.inertia - b.inertia.transpose()).norm() > 1e-9 * b.inertia.norm() ||
+            Eigen::LLT<mbd::Mat3>(b.inertia).info() != Eigen::Success)
+          throw InputError(y.where(I), iw + " is not symmetric positive definite",
+                           "positive principal moments or an SPD 3×3 matrix, kg·m²");
+      }
+      if (!hydro_body || y.optional(n, "position").IsDefined()) b.position = y.required_vector3(n, "position", ctx);
       const YAML::Node e = y.optional(n, "euler_deg"), q = y.optional(n, "quaternion");
       if (e.IsDefined() && q.IsDefined())
         throw InputError(y.where(q), ctx + " has both euler_deg and quaternion", "one of them");
@@ -141,6 +157,7 @@ struct Parser {
       }
       b.velocity = y.optional_vector3(n, "velocity", ctx, Vec3::Zero());
       b.angular_velocity = y.optional_vector3(n, "angular_velocity", ctx, Vec3::Zero());
+      if (hydro_body) check_floating_body(y, *floating, n, ctx, b);
       model.bodies.push_back(b);
     }
   }
@@ -253,13 +270,23 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   const YamlReader y(text, file);
   Scenario s;
   s.file = file;
-  y.check_keys(y.root(), "the scenario", {"simulation", "bodies", "joints", "forces", "mass_blocks"});
+  y.check_keys(y.root(), "the scenario", {"simulation", "bodies", "joints", "forces", "mass_blocks", "environment",
+                                          "hydrodynamics", "waves", "output_points"});
   Parser p{y, s.model};
   p.simulation(s);
+  // The water first: floating bodies take their defaults from the database.
+  std::shared_ptr<FloatingScenario> floating = parse_hydrodynamics(y);
+  p.floating = floating.get();
   p.bodies();
   p.joints();
   p.forces();
   p.mass_blocks();
+  if (floating) {
+    finish_floating(y, *floating, s);
+    s.floating = floating;
+  } else {
+    refuse_water_keys(y);
+  }
   try {
     s.model.validate();
   } catch (const std::invalid_argument& e) {

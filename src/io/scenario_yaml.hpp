@@ -4,12 +4,34 @@
 // errors (abreast::InputError, exit code 2).
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "hydro/database.hpp"
 #include "mbd/model.hpp"
 #include "mbd/simulator.hpp"
+#include "timedomain/floating.hpp"
+#include "waves/spectrum.hpp"
 
 namespace abreast::io {
+
+/// The water of a scenario with `hydrodynamics` (docs/design/INTERFACES.md "Time domain"): the
+/// database it read, the floating bodies, the sea, and what the set-up found (its elements
+/// and mass block are already in Scenario::model).
+struct FloatingScenario {
+  std::string database_file;                   ///< as resolved (relative to the scenario)
+  hydro::Database database;
+  std::vector<timedomain::FloatingBody> bodies;
+  std::optional<timedomain::Sea> sea;
+  std::shared_ptr<const waves::Spectrum> spectrum;  ///< irregular seas
+  timedomain::FloatingOptions options;
+  timedomain::FloatingReport report;
+  std::vector<Eigen::Vector2d> output_points;  ///< wave gauges (x, y), m
+  /// η at (x, y, t) of the scenario's sea (0 in calm water), m.
+  double elevation(double x, double y, double t) const;
+};
 
 struct Scenario {
   mbd::Model model;
@@ -17,6 +39,8 @@ struct Scenario {
   double duration = 0.0;     ///< s
   double output_step = 0.0;  ///< s, a multiple of the time step
   std::string file;          ///< where it came from
+  /// Present when the scenario has `hydrodynamics` (floating bodies).
+  std::shared_ptr<const FloatingScenario> floating;
 };
 
 /// Parses scenario text; `file` names it in messages.

@@ -1,14 +1,41 @@
 // See simulation_output.hpp.
 #include "io/simulation_output.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+
 #include "io/netcdf_file.hpp"
 
 namespace abreast::io {
+namespace {
+
+// The output variable of a hydrodynamic element type (0-4), −1 for other elements.
+int component_of(std::string_view type) {
+  if (type == "wave_excitation") return 0;
+  if (type == "radiation" || type == "added_mass_antisymmetric") return 1;
+  if (type == "hydrostatic") return 2;
+  if (type == "wave_drift") return 3;
+  if (type == "viscous_damping") return 4;
+  return -1;
+}
+
+// roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll).
+mbd::Vec3 roll_pitch_yaw(const mbd::Mat3& R) {
+  return {std::atan2(R(2, 1), R(2, 2)), -std::asin(std::clamp(R(2, 0), -1.0, 1.0)), std::atan2(R(1, 0), R(0, 0))};
+}
+
+}  // namespace
 
 SimulationRecord::SimulationRecord(const mbd::Model& model) {
-  for (const auto& b : model.bodies) bodies.push_back(b.name);
+  for (const auto& b : model.bodies) {
+    bodies.push_back(b.name);
+    c0_.push_back(b.position);
+    R0_.push_back(b.orientation.toRotationMatrix());
+  }
   for (const auto& j : model.joints) joints.push_back(j.name);
   force_elements = model.force_element_names();
+  for (const auto& e : model.elements) floating = floating || component_of(e->type()) >= 0;
 }
 
 void SimulationRecord::append(const mbd::Simulator& sim) {
@@ -40,6 +67,30 @@ void SimulationRecord::append(const mbd::Simulator& sim) {
   }
   power_conservative.push_back(pc);
   power_non_conservative.push_back(pn);
+  if (!floating) return;
+  const std::size_t nb = bodies.size();
+  for (std::size_t b = 0; b < nb; ++b) {
+    const auto& s = sim.state()[b];
+    const mbd::Vec3 d = s.position - c0_[b];
+    const mbd::Vec3 a = roll_pitch_yaw(s.orientation.toRotationMatrix() * R0_[b].transpose());
+    motion.insert(motion.end(), {d.x(), d.y(), d.z(), a.x(), a.y(), a.z()});
+  }
+  std::vector<double>* out[5] = {&excitation_force, &radiation_force, &hydrostatic_force, &drift_force, &viscous_force};
+  const std::size_t base = out[0]->size();
+  for (auto* v : out) v->resize(base + 6 * nb, 0.0);
+  for (int e = 0; e < sim.element_count(); ++e) {
+    const mbd::Force& el = sim.element(e);
+    const int c = component_of(el.type());
+    if (c < 0) continue;
+    scratch_.setZero(static_cast<Eigen::Index>(6 * el.bodies().size()));
+    if (!sim.element_body_forces(e, scratch_)) continue;
+    for (std::size_t i = 0; i < el.bodies().size(); ++i) {
+      const int b = el.bodies()[i];
+      if (b < 0) continue;
+      for (int k = 0; k < 6; ++k)
+        (*out[c])[base + 6 * static_cast<std::size_t>(b) + static_cast<std::size_t>(k)] += scratch_[static_cast<Eigen::Index>(6 * i + k)];
+    }
+  }
 }
 
 void write_simulation(const std::filesystem::path& path, const SimulationRecord& r, const OutputAttributes& attr) {
@@ -57,6 +108,16 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
                         r.element_power_conservative.size() == nt * ne &&
                         r.element_power_non_conservative.size() == nt * ne;
     const int fe = budget ? nc.define_dimension("force_element", ne) : -1;
+    const bool fl = r.floating && r.motion.size() == nt * r.bodies.size() * 6;
+    const int dof = fl ? nc.define_dimension("dof", 6) : -1;
+    const bool gauges = !r.points.empty() && r.wave_elevation.size() == nt * r.points.size();
+    const int pt = gauges ? nc.define_dimension("point", r.points.size()) : -1;
+    const timedomain::FloatingReport* rep = r.floating_report.get();
+    const bool kernels = rep && rep->kernels.n_samples() > 0 && static_cast<int>(r.floating_dofs.size()) == rep->n_dofs;
+    const bool ainf = rep && static_cast<int>(r.floating_dofs.size()) == rep->n_dofs && rep->added_mass_infinite.rows() == rep->n_dofs;
+    const int hd_i = ainf ? nc.define_dimension("influenced_dof", r.floating_dofs.size()) : -1;
+    const int hd_r = ainf ? nc.define_dimension("radiating_dof", r.floating_dofs.size()) : -1;
+    const int kt = kernels ? nc.define_dimension("kernel_time", static_cast<std::size_t>(rep->kernels.n_samples())) : -1;
     auto var = [&](const char* name, std::vector<int> dims, const char* units, const char* what) {
       const int v = nc.define_double(name, dims);
       nc.put_attribute(v, "units", std::string(units));
@@ -88,6 +149,45 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       v_pc = var("power_conservative", {t}, "W", "sum of element_power_conservative");
       v_pn = var("power_non_conservative", {t}, "W",
                            "sum of element_power_non_conservative = d(kinetic + potential energy)/dt");
+    }
+    int v_dof = -1, v_mot = -1, v_comp[5] = {-1, -1, -1, -1, -1}, v_px = -1, v_py = -1, v_eta = -1;
+    int v_hi = -1, v_hr = -1, v_ainf = -1, v_kt = -1, v_k = -1;
+    const char* comp_names[5] = {"excitation_force", "radiation_force", "hydrostatic_force", "drift_force", "viscous_force"};
+    const char* comp_what[5] = {"first-order wave excitation at the COG, global (force N; moment N m)",
+                                "radiation memory force -mu(t) (the A_inf part is in the mass), global",
+                                "hydrostatic restoring -C dx plus the buoyancy at rest, global",
+                                "mean and slow drift (Newman), global", "viscous damping, global"};
+    if (fl) {
+      v_dof = nc.define_string("dof", {dof});
+      v_mot = var("motion", {t, b, dof}, "m or rad",
+                  "COG displacement from t = 0 (global) and roll, pitch, yaw of R R0^T (R = Rz Ry Rx)");
+      for (int c = 0; c < 5; ++c) v_comp[c] = var(comp_names[c], {t, b, dof}, "N or N m", comp_what[c]);
+    }
+    if (gauges) {
+      v_px = var("point_x", {pt}, "m", "wave gauge x");
+      v_py = var("point_y", {pt}, "m", "wave gauge y");
+      v_eta = var("wave_elevation", {t, pt}, "m", "incident wave elevation (ramped), as the excitation sees it");
+    }
+    if (ainf) {
+      v_hi = nc.define_string("influenced_dof", {hd_i});
+      v_hr = nc.define_string("radiating_dof", {hd_r});
+      v_ainf = var("added_mass_infinite", {hd_r, hd_i}, "kg, kg m, kg m2", "A_inf used in the mass block");
+    }
+    if (kernels) {
+      v_kt = var("kernel_time", {kt}, "s", "time of the retardation kernel samples");
+      v_k = var("retardation_kernel", {kt, hd_r, hd_i}, "N s-1 m-1 ...", "K(t) = (2/pi) int B(w) cos(wt) dw");
+    }
+    if (rep) {
+      nc.put_attribute(NetcdfFile::kGlobal, "added_mass_infinite_source",
+                       std::string(rep->added_mass_infinite_from_bem ? "bem" : "ogilvie"));
+      nc.put_attribute(NetcdfFile::kGlobal, "ogilvie_relative_spread", rep->ogilvie_relative_spread);
+      nc.put_attribute(NetcdfFile::kGlobal, "kernel_memory_s", rep->kernels.memory);
+      if (rep->fit) {
+        nc.put_attribute(NetcdfFile::kGlobal, "state_space_states", rep->fit->states);
+        nc.put_attribute(NetcdfFile::kGlobal, "state_space_max_error", rep->fit->max_error);
+        nc.put_attribute(NetcdfFile::kGlobal, "state_space_passivity_margin", rep->fit->passivity_margin);
+        nc.put_attribute(NetcdfFile::kGlobal, "state_space_band_error", rep->fit->band_error);
+      }
     }
     nc.put_attribute(NetcdfFile::kGlobal, "title", std::string("abreast multibody simulation"));
     nc.put_attribute(NetcdfFile::kGlobal, "abreast_version", std::string(ABREAST_VERSION));
@@ -127,6 +227,39 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       nc.put(v_epn, r.element_power_non_conservative);
       nc.put(v_pc, r.power_conservative);
       nc.put(v_pn, r.power_non_conservative);
+    }
+    if (fl) {
+      nc.put(v_dof, std::vector<std::string>{"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"});
+      nc.put(v_mot, r.motion);
+      const std::vector<double>* comp[5] = {&r.excitation_force, &r.radiation_force, &r.hydrostatic_force, &r.drift_force,
+                                            &r.viscous_force};
+      for (int c = 0; c < 5; ++c) nc.put(v_comp[c], *comp[c]);
+    }
+    if (gauges) {
+      std::vector<double> x, y;
+      for (const auto& p : r.points) x.push_back(p.x()), y.push_back(p.y());
+      nc.put(v_px, x);
+      nc.put(v_py, y);
+      nc.put(v_eta, r.wave_elevation);
+    }
+    if (ainf) {
+      nc.put(v_hi, r.floating_dofs);
+      nc.put(v_hr, r.floating_dofs);
+      // (radiating j, influenced i) as Capytaine's added_mass.
+      std::vector<double> a;
+      for (int j = 0; j < rep->n_dofs; ++j)
+        for (int i = 0; i < rep->n_dofs; ++i) a.push_back(rep->added_mass_infinite(i, j));
+      nc.put(v_ainf, a);
+    }
+    if (kernels) {
+      std::vector<double> tk, kv;
+      for (int k = 0; k < rep->kernels.n_samples(); ++k) {
+        tk.push_back(k * rep->kernels.time_step);
+        for (int j = 0; j < rep->n_dofs; ++j)
+          for (int i = 0; i < rep->n_dofs; ++i) kv.push_back(rep->kernels.K[static_cast<std::size_t>(k)](i, j));
+      }
+      nc.put(v_kt, tk);
+      nc.put(v_k, kv);
     }
   });
 }

@@ -16,7 +16,12 @@
 #include <string>
 #include <vector>
 
+#include <memory>
+
+#include <Eigen/Core>
+
 #include "mbd/simulator.hpp"
+#include "timedomain/floating.hpp"
 
 namespace abreast::io {
 
@@ -31,9 +36,30 @@ struct SimulationRecord {
   std::vector<double> element_power_conservative, element_power_non_conservative;  // (time, force_element)
   std::vector<double> power_conservative, power_non_conservative;            // (time)
 
+  // Floating bodies (docs/design/INTERFACES.md "Time domain"), when the model has
+  // hydrodynamic force elements (hydro_forces.hpp): `motion` (time, body, dof) = the COG's
+  // displacement from t = 0 (global, m) and roll, pitch, yaw of R R₀ᵀ (R = Rz(yaw) Ry(pitch)
+  // Rx(roll), rad); per body the force of each hydrodynamic component at the recorded state
+  // (time, body, dof: force at the COG, N, and moment about it, N·m, global) — radiation_force
+  // is the memory part −μ(t) only (the A∞ part is inertia in the mass block).
+  bool floating = false;
+  std::vector<double> motion;
+  std::vector<double> excitation_force, radiation_force, hydrostatic_force, drift_force, viscous_force;
+  /// Wave gauges (x, y) and η there (time, point), filled by the caller (study) after append().
+  std::vector<Eigen::Vector2d> points;
+  std::vector<double> wave_elevation;
+  /// Set-up of the floating bodies (kernels, A∞, fit) for the file; null without water.
+  std::shared_ptr<const timedomain::FloatingReport> floating_report;
+  std::vector<std::string> floating_dofs;  ///< BODY__Surge … of the floating bodies (report matrices)
+
   explicit SimulationRecord(const mbd::Model& model);
   /// Appends the simulator's current state.
   void append(const mbd::Simulator& sim);
+
+ private:
+  std::vector<mbd::Vec3> c0_;
+  std::vector<mbd::Mat3> R0_;
+  Eigen::VectorXd scratch_;
 };
 
 /// Global attributes of the file. The run summary (study/summary.hpp; docs/interfaces.md

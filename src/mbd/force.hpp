@@ -157,6 +157,11 @@ class Force {
   virtual double non_conservative_power(const ForceState& /*s*/) const { return 0.0; }
   /// Advances the element's own state after a step to s (the new state), h in s.
   virtual void advance(const ForceState& /*s*/, double /*h*/) {}
+  /// The element's generalized force at state s on each of its bodies() in order (6 entries
+  /// per body: force at the COG, moment about it, global), for output by component (the
+  /// hydrodynamic elements: excitation, radiation, hydrostatic, drift, viscous), without
+  /// changing its state. false: the element does not report it (out untouched).
+  virtual bool body_forces(const ForceState& /*s*/, Eigen::Ref<Eigen::VectorXd> /*out*/) const { return false; }
   /// The scalar the output reports as `element_force` (tension, reaction or |F|), N, at the
   /// last add_forces (or the last row solve).
   double magnitude() const { return magnitude_; }

@@ -558,6 +558,10 @@ double Simulator::element_conservative_power(int f) const {
   return data_.elements[static_cast<std::size_t>(f)]->conservative_power(current_state());
 }
 
+bool Simulator::element_body_forces(int f, Eigen::Ref<Eigen::VectorXd> out) const {
+  return data_.elements[static_cast<std::size_t>(f)]->body_forces(current_state(), out);
+}
+
 double Simulator::element_non_conservative_power(int f) const {
   return data_.elements[static_cast<std::size_t>(f)]->non_conservative_power(current_state());
 }

@@ -100,6 +100,9 @@ class Simulator {
   double element_potential_energy(int f) const;
   double element_conservative_power(int f) const;
   double element_non_conservative_power(int f) const;
+  /// Element f's force on each of its bodies at the current state (Force::body_forces; 6
+  /// entries per body); false when the element does not report it.
+  bool element_body_forces(int f, Eigen::Ref<Eigen::VectorXd> out) const;
   /// First velocity/force entry of body b (its DOFs follow: 6 for a rigid body, [v; ω]).
   int dof_address(int b) const { return dof_address_[static_cast<std::size_t>(b)]; }
   /// Multiplier λ of each row of joint j at the last step (N or N·m).

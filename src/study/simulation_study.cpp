@@ -65,11 +65,42 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   m.time_step = sc.options.time_step;
   m.duration_requested = sc.duration;
 
+  if (sc.floating) {
+    const io::FloatingScenario& f = *sc.floating;
+    const timedomain::FloatingReport& r = f.report;
+    result.record.points = f.output_points;
+    result.record.floating_report = std::shared_ptr<const timedomain::FloatingReport>(sc.floating, &f.report);
+    for (const auto& b : f.bodies)
+      for (int k = 0; k < 6; ++k)
+        result.record.floating_dofs.push_back(f.database.dof_names[static_cast<std::size_t>(6 * b.database_body + k)]);
+    m.n_floating_bodies = r.n_bodies;
+    m.radiation = timedomain::to_string(f.options.radiation);
+    m.added_mass_infinite = r.added_mass_infinite_from_bem ? "bem" : "ogilvie";
+    m.ogilvie_relative_spread = r.ogilvie_relative_spread;
+    m.ogilvie_relative_difference = r.database_has_infinite ? r.ogilvie_relative_difference : std::nan("");
+    m.kernel_memory = r.kernels.memory;
+    if (r.fit) {
+      m.state_space_states = r.fit->states;
+      m.state_space_max_error = r.fit->max_error;
+      m.state_space_passivity_margin = r.fit->passivity_margin;
+    }
+    m.wave_components = r.n_components;
+    m.wave_variance = r.wave_variance;
+    m.drift = r.drift_used;
+    s.warnings.insert(s.warnings.end(), r.warnings.begin(), r.warnings.end());
+  }
+  // One record: the simulator's state plus the wave gauges.
+  const auto append = [&] {
+    result.record.append(*sim);
+    if (sc.floating)
+      for (const auto& p : sc.floating->output_points)
+        result.record.wave_elevation.push_back(sc.floating->elevation(p.x(), p.y(), sim->time()));
+  };
   const long n_steps = std::lround(sc.duration / sc.options.time_step);
   const long every = std::max(1L, std::lround(sc.output_step / sc.options.time_step));
   m.n_steps_requested = n_steps;
   io::SimulationRecord& record = result.record;
-  record.append(*sim);
+  append();
   m.energy_initial = sim->kinetic_energy() + sim->potential_energy();
   m.energy_final = m.energy_initial;
   m.constraint_violation_max = sim->constraint_violation();
@@ -88,7 +119,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
     const bool last = k == n_steps;
     bool recorded = false;
     if (k % every == 0 || last) {
-      record.append(*sim);
+      append();
       recorded = true;
     }
     const double energy = sim->kinetic_energy() + sim->potential_energy();
@@ -106,12 +137,12 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
       s.warnings.push_back(fmt::format("the state became NaN or Inf at t = {} s (step {})", sim->time(), k));
       if (options.stop_on_non_finite) {
         s.termination = Termination::diverged;
-        if (!recorded) record.append(*sim);
+        if (!recorded) append();
       }
     }
     if (s.termination == Termination::completed && !last && seconds_since(t0) > options.max_wall_time_s) {
       s.termination = Termination::wall_time_limit;
-      if (!recorded) record.append(*sim);
+      if (!recorded) append();
     }
     const int batch = static_cast<int>(static_cast<double>(k) * total / std::max(n_steps, 1L));
     if (progress && (batch > reported || (s.termination != Termination::completed && reported < total))) {

@@ -78,6 +78,15 @@ std::string simulation_json(const SimulationSummary& m) {
   o.number("energy_drift_max", m.energy_drift_max);
   o.number("step_time_mean", m.step_time_mean).number("step_time_max", m.step_time_max);
   o.number("nan_time", m.nan_time);
+  if (m.n_floating_bodies > 0) {
+    o.integer("n_floating_bodies", m.n_floating_bodies).text("radiation", m.radiation);
+    o.text("added_mass_infinite", m.added_mass_infinite).number("ogilvie_relative_spread", m.ogilvie_relative_spread);
+    o.number("ogilvie_relative_difference", m.ogilvie_relative_difference);
+    o.number("kernel_memory", m.kernel_memory).integer("state_space_states", m.state_space_states);
+    o.number("state_space_max_error", m.state_space_max_error);
+    o.number("state_space_passivity_margin", m.state_space_passivity_margin);
+    o.integer("wave_components", m.wave_components).number("wave_variance", m.wave_variance).boolean("drift", m.drift);
+  }
   return o.str(2);
 }
 

@@ -89,6 +89,18 @@ struct SimulationSummary {
   double step_time_mean = 0.0;       ///< s per step (stepping and recording)
   double step_time_max = 0.0;
   double nan_time = std::numeric_limits<double>::quiet_NaN();  ///< s: first non-finite state (diverged)
+  // Floating bodies (with `hydrodynamics`; n_floating_bodies = 0 otherwise).
+  int n_floating_bodies = 0;
+  std::string radiation;               ///< convolution | state_space | none
+  std::string added_mass_infinite;     ///< bem | ogilvie
+  double ogilvie_relative_spread = 0.0;
+  double ogilvie_relative_difference = 0.0;  ///< vs the database's A(∞); NaN without one
+  double kernel_memory = 0.0;          ///< s
+  int state_space_states = 0;
+  double state_space_max_error = 0.0, state_space_passivity_margin = 0.0;
+  int wave_components = 0;
+  double wave_variance = 0.0;          ///< m²
+  bool drift = false;
 };
 
 struct Summary {

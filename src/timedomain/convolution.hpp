@@ -15,6 +15,8 @@
 // Depends on: kernels.hpp, Eigen.
 #pragma once
 
+#include <memory>
+
 #include <Eigen/Core>
 
 #include "timedomain/kernels.hpp"
@@ -27,6 +29,8 @@ namespace abreast::timedomain {
 class RadiationMemory {
  public:
   virtual ~RadiationMemory() = default;
+  /// A deep copy, history included (the force element that owns it is copied with the run).
+  virtual std::unique_ptr<RadiationMemory> clone() const = 0;
   virtual int n_dofs() const = 0;
   virtual double time_step() const = 0;                  ///< s
   /// ∂μ_n/∂ẋ_n, n × n (N·s/m ...; the force per unit velocity of this step).
@@ -49,6 +53,7 @@ class DirectConvolution final : public RadiationMemory {
  public:
   /// Throws std::invalid_argument when the kernels have fewer than 2 samples.
   explicit DirectConvolution(const RetardationKernels& kernels);
+  std::unique_ptr<RadiationMemory> clone() const override { return std::make_unique<DirectConvolution>(*this); }
 
   int n_dofs() const override { return n_; }
   double time_step() const override { return dt_; }

@@ -164,32 +164,53 @@ std::vector<Eigen::MatrixXd> transform(const RetardationKernels& k, const std::v
   return out;
 }
 
+// One warning per DOF and kind (the worst frequency named, the count and range given), so
+// that a badly resolved band reads as a few lines, not one per frequency.
 void data_warnings(const RadiationData& data, const KernelOptions& opt, std::vector<std::string>& warnings) {
   const int n = data.n_dofs(), M = static_cast<int>(data.omega.size());
   for (int i = 0; i < n; ++i) {
     double bmax = 0;
     for (int k = 0; k < M; ++k) bmax = std::max(bmax, std::abs(data.damping[k](i, i)));
     if (bmax == 0) continue;
+    int negative = 0, worst_neg = -1;
+    double w_lo = 0, w_hi = 0;
     for (int k = 0; k < M; ++k) {
       const double b = data.damping[k](i, i);
       if (b < -kNegativeDampingFloor * bmax) {
-        warnings.push_back(fmt::format("negative radiation damping B({0}, {0}) = {1:.4g} at ω = {2:.4g} rad/s "
-                                       "({3:.2g} % of its maximum): not passive; check the BEM result",
-                                       i, b, data.omega[k], 100.0 * b / bmax));
+        if (negative == 0) w_lo = data.omega[k];
+        w_hi = data.omega[k];
+        ++negative;
+        if (worst_neg < 0 || b < data.damping[worst_neg](i, i)) worst_neg = k;
       }
     }
+    if (negative > 0) {
+      warnings.push_back(fmt::format("negative radiation damping B({0}, {0}) = {1:.4g} at ω = {2:.4g} rad/s "
+                                     "({3:.2g} % of its maximum; {4} frequenc{5} between {6:.4g} and {7:.4g} rad/s): "
+                                     "not passive; check the BEM result (mesh fine enough for these ω?)",
+                                     i, data.damping[worst_neg](i, i), data.omega[worst_neg],
+                                     100.0 * data.damping[worst_neg](i, i) / bmax, negative, negative == 1 ? "y" : "ies",
+                                     w_lo, w_hi));
+    }
+    int jumps = 0, worst = -1;
+    double worst_jump = 0, worst_line = 0;
     for (int k = 1; k + 1 < M; ++k) {
       const double w0 = data.omega[k - 1], w1 = data.omega[k], w2 = data.omega[k + 1];
       const double b0 = data.damping[k - 1](i, i), b1 = data.damping[k](i, i), b2 = data.damping[k + 1](i, i);
       const double line = b0 + (b2 - b0) * (w1 - w0) / (w2 - w0);
       const double jump = std::abs(b1 - line);
       if (jump > opt.spike_threshold * bmax) {
-        warnings.push_back(fmt::format("B({0}, {0}) jumps at ω = {1:.4g} rad/s to {2:.4g} from its neighbours' "
-                                       "{3:.4g} ({4:.3g} % of its maximum): an irregular frequency (use a "
-                                       "waterplane lid, or drop this frequency) or a peak the frequency step "
-                                       "does not resolve",
-                                       i, w1, b1, line, 100.0 * jump / bmax));
+        ++jumps;
+        if (jump > worst_jump) worst_jump = jump, worst = k, worst_line = line;
       }
+    }
+    if (jumps > 0) {
+      warnings.push_back(fmt::format("B({0}, {0}) jumps at ω = {1:.4g} rad/s to {2:.4g} from its neighbours' "
+                                     "{3:.4g} ({4:.3g} % of its maximum{5}): an irregular frequency (use a "
+                                     "waterplane lid, or drop this frequency) or a peak the frequency step "
+                                     "does not resolve",
+                                     i, data.omega[worst], data.damping[worst](i, i), worst_line,
+                                     100.0 * worst_jump / bmax,
+                                     jumps > 1 ? fmt::format("; {} such frequencies", jumps) : std::string()));
     }
   }
 }

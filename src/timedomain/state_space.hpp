@@ -102,6 +102,7 @@ class StateSpaceMemory final : public RadiationMemory {
  public:
   /// dt: the step, s (> 0, any value: the realisation is continuous in time).
   StateSpaceMemory(const StateSpaceFit& fit, double dt);
+  std::unique_ptr<RadiationMemory> clone() const override { return std::make_unique<StateSpaceMemory>(*this); }
 
   int n_dofs() const override { return n_; }
   double time_step() const override { return dt_; }

@@ -9,3 +9,21 @@ abreast_test(test_timedomain unit
 abreast_test(test_timedomain_bem validation
   ${CMAKE_CURRENT_LIST_DIR}/test_kernels_bem.cpp
   DEPS abreast_timedomain abreast_bem)
+
+# Floating bodies in the time domain (src/timedomain/floating, issue 11): the fixture writes
+# the frequency-domain databases with `abreast solve` (tests/timedomain/data), the tests run
+# scenarios on them through the library and compare with the database's own RAOs.
+set(ABREAST_TD_DATABASES ${CMAKE_CURRENT_BINARY_DIR}/timedomain_databases)
+add_test(NAME TimeDomain.SolveDatabases
+  COMMAND ${CMAKE_COMMAND} -DABREAST=$<TARGET_FILE:abreast> -DSRC=${CMAKE_CURRENT_LIST_DIR}/data
+          -DOUT=${ABREAST_TD_DATABASES} -P ${CMAKE_CURRENT_LIST_DIR}/solve_databases.cmake)
+set_tests_properties(TimeDomain.SolveDatabases PROPERTIES FIXTURES_SETUP timedomain_databases LABELS validation)
+add_executable(test_floating ${CMAKE_CURRENT_LIST_DIR}/test_floating.cpp)
+target_compile_options(test_floating PRIVATE ${ABREAST_WARNINGS})
+target_include_directories(test_floating PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_compile_definitions(test_floating PRIVATE ABREAST_TD_DATABASES="${ABREAST_TD_DATABASES}"
+  ABREAST_BINARY="$<TARGET_FILE:abreast>" ABREAST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(test_floating PRIVATE abreast_io abreast_timedomain GTest::gtest GTest::gtest_main)
+add_dependencies(test_floating abreast)
+gtest_discover_tests(test_floating PROPERTIES LABELS validation FIXTURES_REQUIRED timedomain_databases
+  DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,166 @@
+// The hydrodynamic force elements of floating bodies (mbd::Force; equations in floating.hpp
+// and docs/theory_timedomain.md §7). Each acts on the 6 DOFs of its bodies, in their order
+// (n = 6 × bodies), at the COG in global axes, and reports its force per body for output
+// (body_forces) and its power. Built by add_floating_bodies; usable alone (tests).
+// Velocity at the step's time. The engine gives forces the state (t_k, q_k, v_k) and steps
+// v_{k+1} = v_k + h M⁻¹f, q_{k+1} = q_k + h v_{k+1} (symplectic Euler): read as leapfrog, v_k
+// is the velocity at t_k − h/2, so a damping force on v_k lags by h/2 and the response errs by
+// O(ωh) near resonances (measured: 1.7 % at ωh = 0.03 on a barge's pitch resonance). The
+// velocity-dependent elements here use v(t_k) ≈ (3 v_k − v_{k−1})/2 instead (second order:
+// 0.1 % there; tests/timedomain/test_floating.cpp), v_{k−1} kept as element state.
+// Depends on: mbd (Force, LinearForce), timedomain (memory), hydro (slow drift), waves.
+#pragma once
+
+#include <complex>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "hydro/drift.hpp"
+#include "mbd/force.hpp"
+#include "mbd/linear_force.hpp"
+#include "timedomain/convolution.hpp"
+#include "waves/synthesis.hpp"
+
+namespace abreast::timedomain {
+
+/// −μ(t): the radiation memory force (direct convolution or state space). Protocol with the
+/// engine: add_forces at state k uses μ_k = history + D ẋ_k and keeps ẋ_k; advance commits it.
+/// Power −μ·ẋ is non-conservative (dissipative on average: Re K(iω) = B(ω) ≥ 0).
+class RadiationForce final : public mbd::Force {
+ public:
+  RadiationForce(std::string name, std::vector<int> bodies, std::unique_ptr<RadiationMemory> memory);
+  RadiationForce(const RadiationForce& o);
+  std::unique_ptr<mbd::Force> clone() const override { return std::make_unique<RadiationForce>(*this); }
+  std::string type() const override { return "radiation"; }
+  void validate(int n_bodies) const override;
+  void setup(const mbd::ForceState& s0, double h) override;
+  void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
+  double non_conservative_power(const mbd::ForceState& s) const override;
+  void advance(const mbd::ForceState& s, double h) override;
+  bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+  const RadiationMemory& memory() const { return *memory_; }
+
+ private:
+  void gather(const mbd::ForceState& s, Eigen::VectorXd& v) const;
+  std::unique_ptr<RadiationMemory> memory_;
+  Eigen::VectorXd committed_;     // ẋ(t_k) kept by add_forces for advance
+  Eigen::VectorXd previous_;      // v_{k−1}
+  bool pending_ = false;
+  mutable Eigen::VectorXd v_, mu_;  // scratch
+};
+
+/// −A_a ẍ: the antisymmetric part A_a = (A∞ − A∞ᵀ)/2 of the A∞ a BEM gives (its
+/// reciprocity error; the mass block takes the symmetric part, as it must be SPD), with
+/// ẍ(t_k) ≈ (2v_k − 3v_{k−1} + v_{k−2})/h, the last two steps' accelerations extrapolated
+/// to t_k (explicit, second order; stable while ‖M_s⁻¹ A_a‖ is well below 1). Keeps the time domain's
+/// A(ω) equal to the database's. Power −ẋ·A_a ẍ (non-conservative).
+class AntisymmetricAddedMassForce final : public mbd::Force {
+ public:
+  AntisymmetricAddedMassForce(std::string name, std::vector<int> bodies, Eigen::MatrixXd antisymmetric);
+  std::unique_ptr<mbd::Force> clone() const override { return std::make_unique<AntisymmetricAddedMassForce>(*this); }
+  std::string type() const override { return "added_mass_antisymmetric"; }
+  void validate(int n_bodies) const override;
+  void setup(const mbd::ForceState& s0, double h) override;
+  void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
+  double non_conservative_power(const mbd::ForceState& s) const override;
+  void advance(const mbd::ForceState& s, double h) override;
+  bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+
+ private:
+  Eigen::MatrixXd Aa_;
+  double h_ = 0.0;
+  Eigen::VectorXd previous2_, previous_, current_;  // v_{k−2}, v_{k−1}, v_k
+  mutable Eigen::VectorXd v_, F_;
+};
+
+/// ramp(t) Re Σ_i H_i e^{−iω_i t}: H (components × n) is the complex force per component
+/// (amplitude Â_i times F(ω_i) per unit amplitude). Power F·ẋ (input).
+class WaveExcitationForce final : public mbd::Force {
+ public:
+  WaveExcitationForce(std::string name, std::vector<int> bodies, std::vector<double> omega, Eigen::MatrixXcd H,
+                      double ramp);
+  std::unique_ptr<mbd::Force> clone() const override { return std::make_unique<WaveExcitationForce>(*this); }
+  std::string type() const override { return "wave_excitation"; }
+  void validate(int n_bodies) const override;
+  void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
+  double non_conservative_power(const mbd::ForceState& s) const override;
+  bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// The force at time t (n entries), into out.
+  void force(double t, Eigen::Ref<Eigen::VectorXd> out) const;
+
+ private:
+  std::vector<double> omega_;
+  Eigen::MatrixXd Hre_, Him_;  // n × components
+  double ramp_;
+  mutable Eigen::VectorXd c_, s_, F_;  // scratch
+};
+
+/// −C Δx − m·gravity per body (floating.hpp): LinearForce with the buoyancy at rest. Its
+/// potential adds −F₀·(c − c₀) of the constant part.
+class HydrostaticForce final : public mbd::LinearForce {
+ public:
+  /// buoyancy: per body the constant force at the COG (N, global), −m·gravity.
+  HydrostaticForce(std::string name, std::vector<int> bodies, Eigen::MatrixXd stiffness, std::vector<mbd::Vec3> buoyancy);
+  std::unique_ptr<mbd::Force> clone() const override { return std::make_unique<HydrostaticForce>(*this); }
+  std::string type() const override { return "hydrostatic"; }
+  void setup(const mbd::ForceState& s0, double h) override;
+  void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
+  double potential_energy(const mbd::ForceState& s) const override;
+  double conservative_power(const mbd::ForceState& s) const override;
+  bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+
+ private:
+  Eigen::MatrixXd C_;
+  std::vector<mbd::Vec3> buoyancy_, c0_;
+  mutable Eigen::VectorXd dx_;
+};
+
+/// −D_l ẋ − D_q (|ẋ| ∘ ẋ) per body (6 × 6 each). Power F·ẋ (≤ 0 for positive semi-definite
+/// D_l and a D_q with non-negative entries on a diagonal matrix).
+class ViscousDampingForce final : public mbd::Force {
+ public:
+  using Mat6 = Eigen::Matrix<double, 6, 6>;
+  ViscousDampingForce(std::string name, std::vector<int> bodies, std::vector<Mat6> linear, std::vector<Mat6> quadratic);
+  std::unique_ptr<mbd::Force> clone() const override { return std::make_unique<ViscousDampingForce>(*this); }
+  std::string type() const override { return "viscous_damping"; }
+  void validate(int n_bodies) const override;
+  void setup(const mbd::ForceState& s0, double h) override;
+  void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
+  double non_conservative_power(const mbd::ForceState& s) const override;
+  void advance(const mbd::ForceState& s, double h) override;
+  bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+
+ private:
+  mbd::Vec6 force_on(const mbd::ForceState& s, std::size_t i) const;
+  std::vector<Mat6> linear_, quadratic_;
+  std::vector<mbd::Vec6> previous_, current_;  // v_{k−1}, v_k per body
+};
+
+/// Second-order drift: per DOF d, ramp(t)² × Newman's slow drift (hydro::newman_slow_drift),
+/// Σ_ij a_i a_j T_ij cos((ω_i − ω_j)t + φ_i − φ_j), T_ij = ½(sgn D_i + sgn D_j)√|D_i D_j|,
+/// which for one regular component is its mean drift a² D(ω). D (components × n): the mean
+/// drift per unit amplitude squared at each component. Power F·ẋ (input).
+class WaveDriftForce final : public mbd::Force {
+ public:
+  WaveDriftForce(std::string name, std::vector<int> bodies, std::vector<std::vector<hydro::WaveComponent>> components,
+                 Eigen::MatrixXd drift, double ramp);
+  std::unique_ptr<mbd::Force> clone() const override { return std::make_unique<WaveDriftForce>(*this); }
+  std::string type() const override { return "wave_drift"; }
+  void validate(int n_bodies) const override;
+  void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
+  double non_conservative_power(const mbd::ForceState& s) const override;
+  bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+  void force(double t, Eigen::Ref<Eigen::VectorXd> out) const;
+
+ private:
+  std::vector<std::vector<hydro::WaveComponent>> components_;  // per body
+  Eigen::MatrixXd drift_;          // components × n
+  std::vector<std::vector<double>> per_dof_;  // drift_ by column (for newman_slow_drift)
+  double ramp_;
+  mutable Eigen::VectorXd F_;
+};
+
+}  // namespace abreast::timedomain
