@@ -27,3 +27,6 @@ target_link_libraries(test_floating PRIVATE abreast_io abreast_timedomain GTest:
 add_dependencies(test_floating abreast)
 gtest_discover_tests(test_floating PROPERTIES LABELS validation FIXTURES_REQUIRED timedomain_databases
   DISCOVERY_TIMEOUT 60)
+abreast_test(test_floating_unit unit
+  ${CMAKE_CURRENT_LIST_DIR}/test_floating_unit.cpp
+  DEPS abreast_timedomain)
