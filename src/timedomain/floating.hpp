@@ -1,12 +1,12 @@
 // Floating bodies in the multibody engine: the Cummins equation of N coupled hulls from a
 // frequency-domain database (hydro::Database, the results of `abreast solve`), written as a
-// mass block and mbd::Force elements (docs/theory_timedomain.md §7; docs/design/THEORY.md §2):
+// mass block and mbd::Force elements (docs/theory_timedomain.md §8; docs/design/THEORY.md §2):
 //   (M + A∞) ẍ + ∫₀ᵗ K(t−τ) ẋ(τ) dτ + C x = F_exc(t) + F_drift(t) + F_visc + F_connections.
 // x: the 6 DOFs of each floating body about its reference point, which must be its centre of
 // gravity (abreast's databases put it there; the engine's DOFs are the COG velocity and the
 // angular velocity, global axes). All matrices are constant in the global frame: the model is
 // linear about the mean position (small rotations; yaw and large horizontal offsets do not turn
-// or move the coefficients; docs/theory_timedomain.md §7 "What the model assumes").
+// or move the coefficients; docs/theory_timedomain.md §8 "What the model assumes").
 //  - Mass block: diag(m, I_G) of every floating body plus the full coupled A∞, one block
 //    over all floating bodies: the BEM's ω = ∞ result when Ogilvie's relation over the band
 //    agrees with it within 2 % (the band's B then accounts for A(∞) − A(ω)), else Ogilvie's
@@ -78,7 +78,7 @@ const char* to_string(AddedMassInfinite a);
 /// Ogilvie's A∞ and the BEM's agree within this (relative to the diagonal, the 2 %):
 /// the band's B(ω) and its tail are then consistent with A(∞). Beyond it the kernels imply
 /// an A(ω) = A∞ − (1/ω)∫K sin ωt dt that misses the database's by the difference at every ω;
-/// Ogilvie's A∞ (spread over the band reported) reproduces A(ω) instead (docs/theory_timedomain.md §7).
+/// Ogilvie's A∞ (spread over the band reported) reproduces A(ω) instead (docs/theory_timedomain.md §8).
 inline constexpr double kOgilvieConsistency = 0.02;
 
 /// The explicit antisymmetric added-mass force (hydro_forces.hpp) is stable while

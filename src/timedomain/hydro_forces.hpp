@@ -1,5 +1,5 @@
 // The hydrodynamic force elements of floating bodies (mbd::Force; equations in floating.hpp
-// and docs/theory_timedomain.md §7). Each acts on the 6 DOFs of its bodies, in their order
+// and docs/theory_timedomain.md §8). Each acts on the 6 DOFs of its bodies, in their order
 // (n = 6 × bodies), at the COG in global axes, and reports its force per body for output
 // (body_forces) and its power. Built by add_floating_bodies; usable alone (tests).
 // Velocity at the step's time. The engine gives forces the state (t_k, q_k, v_k) and steps

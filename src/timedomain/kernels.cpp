@@ -338,7 +338,7 @@ RetardationKernels compute_kernels(const RadiationData& data, const KernelOption
   for (int i = 0; i < n; ++i) {
     const double k0 = std::abs(r.K.front()(i, i));
     if (k0 > 0 && r.tail_weight(i, i) > kTailWarnShare * k0) {
-      r.warnings.push_back(fmt::format("the tail beyond ω = {0:.4g} rad/s carries {1:.3g} % of K({2}, {2})(0) "
+      r.warnings.push_back(fmt::format("the tail beyond ω = {0:.4g} rad/s carries {1:.3g} % of K({2}, {2}) at t = 0 "
                                        "(exponent {3:.3g}{4}): extend the band",
                                        data.omega.back(), 100.0 * r.tail_weight(i, i) / k0, i, tail.p(i, i),
                                        tail.fitted(i, i) ? ", fitted" : ", assumed"));

@@ -12,12 +12,12 @@
 //    database's RAO the pair is within 1 % except where the BEM's inter-body coupling is not
 //    Kramers–Kronig consistent: Ogilvie's A∞ of the sway–sway coupling drifts from −1.4 to
 //    −0.3 kg over 0.4-10 rad/s, so no single A∞ reproduces A(ω) and barge1's sway at
-//    6 rad/s differs by 4 % (printed, not asserted; docs/theory_timedomain.md §7).
+//    6 rad/s differs by 4 % (printed, not asserted; docs/theory_timedomain.md §8).
 // DOFs whose RAO is below 1 % of the largest of its kind (translations m/m, rotations rad/m)
 // are checked in absolute terms instead (|X − RAO| ≤ 1 % of that largest value).
 // Amplitude 1 mm: the engine's kinematics are exact for large rotations, the hydrodynamic
 // matrices are not, so at 1 cm the products of pitch and yaw shift roll by 0.5 % (measured).
-// Measured (h = 5 ms; docs/theory_timedomain.md §7): single barge worst 0.45 % and 0.004 rad
+// Measured (h = 5 ms; docs/theory_timedomain.md §8): single barge worst 0.45 % and 0.004 rad
 // (convolution), 0.6 % and 0.016 rad (state space); the pair against its kernels' RAO 0.1 %.
 #include <gtest/gtest.h>
 

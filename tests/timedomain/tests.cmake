@@ -30,3 +30,9 @@ gtest_discover_tests(test_floating PROPERTIES LABELS validation FIXTURES_REQUIRE
 abreast_test(test_floating_unit unit
   ${CMAKE_CURRENT_LIST_DIR}/test_floating_unit.cpp
   DEPS abreast_timedomain)
+# The README's floating example runs end to end (solve, then simulate) and writes the
+# floating-body variables.
+add_test(NAME Examples.FloatingBargeRuns
+  COMMAND ${CMAKE_COMMAND} -DABREAST=$<TARGET_FILE:abreast> -DEXAMPLES=${CMAKE_CURRENT_SOURCE_DIR}/examples
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/example_floating -P ${CMAKE_CURRENT_LIST_DIR}/run_floating_example.cmake)
+set_tests_properties(Examples.FloatingBargeRuns PROPERTIES LABELS validation)
