@@ -19,6 +19,9 @@ namespace {
 // Relative diagonal regularisation of the Schur matrix: keeps the LDLᵀ pivots positive when
 // hard rows are redundant (closed loops), at a compliance far below any physical one.
 constexpr double kSchurRegularisation = 1e-10;
+// A released one-sided row is re-activated when its residual exceeds this share of its
+// right-hand side (or of G M⁻¹Gᵀμ): round-off must not make the active set cycle.
+constexpr double kActiveSetTolerance = 1e-10;
 
 double dot_row(const Vec6& j, const Eigen::VectorXd& v, const std::vector<int>& adr, int body) {
   return body == kGround ? 0.0 : j.dot(v.segment<6>(adr[static_cast<std::size_t>(body)]));
@@ -95,6 +98,7 @@ Simulator::Simulator(Model model, StepOptions options) : model_(std::move(model)
   impulse_.setZero(f_.size());
   vstar_.setZero(f_.size());
   vplus_.setZero(f_.size());
+  dv_.setZero(f_.size());
   build_rows();
   build_pattern();
   const std::size_t nr = rows_.size();
@@ -396,10 +400,18 @@ void Simulator::step() {
         rhs += row.upsilon * gv_k;
       }
       row.active = true;
-      b_[row.pos] = rhs - gv_star;
+      row.b0 = rhs - gv_star;
+      b_[row.pos] = row.b0;
     }
-    // Solve; release one-sided rows whose multiplier has the wrong sign, and solve again.
+    // Active set of the one-sided rows: solve; release the rows whose multiplier has the
+    // wrong sign; when none does, re-activate a released row whose own equation, with the
+    // others' multipliers, now asks for a multiplier of the allowed sign (it would be
+    // violated: r_i = b_i − G_i M⁻¹Gᵀμ has the sign of the μ_i it needs, S_ii > 0); repeat
+    // until nothing changes (converged) or max_active_set_iterations passes.
+    bool converged = false;
+    int passes = 0;
     for (int pass = 0; pass < std::max(1, options_.max_active_set_iterations); ++pass) {
+      ++passes;
       fill_schur();
       ldlt_.factorize_in_place(S_);
       mu_ = ldlt_.solve(b_);
@@ -412,8 +424,37 @@ void Simulator::step() {
           changed = true;
         }
       }
-      if (!changed) break;
+      if (!changed) {
+        // G M⁻¹Gᵀμ of the active rows, through the velocities it gives.
+        dv_.setZero();
+        for (const Row& row : rows_) {
+          if (!row.active) continue;
+          const double mu = mu_[row.pos];
+          for (int t = 0; t < row.n_slots; ++t) {
+            const Group& g = groups_[static_cast<std::size_t>(row.slot_group[t])];
+            for (std::size_t i = 0; i < g.bodies.size(); ++i)
+              dv_.segment<6>(dof_address_[static_cast<std::size_t>(g.bodies[i])]) += mu * w_.segment<6>(row.slot_w[t] + static_cast<int>(6 * i));
+          }
+        }
+        for (Row& row : rows_) {
+          if (row.active || (row.lo == -kInf && row.hi == kInf)) continue;
+          const double gdv = dot_row(row.kin.j1, dv_, dof_address_, row.body[0]) + dot_row(row.kin.j2, dv_, dof_address_, row.body[1]);
+          const double r = row.b0 - gdv;
+          const double tol = kActiveSetTolerance * std::max({std::abs(row.b0), std::abs(gdv), 1e-300});
+          if ((row.lo == 0.0 && r > tol) || (row.hi == 0.0 && r < -tol)) {
+            row.active = true;
+            b_[row.pos] = row.b0;
+            changed = true;
+          }
+        }
+      }
+      if (!changed) {
+        converged = true;
+        break;
+      }
     }
+    data_.active_set_passes = passes;
+    if (!converged) ++data_.active_set_failures;
     if (correct && options_.refine_prediction) refine_prediction(h);
     for (Row& row : rows_) {
       const double mu = row.active ? mu_[row.pos] : 0.0;

@@ -35,7 +35,10 @@ struct StepOptions {
   /// With the correction: predict δ a second time with the v⁺ of a first solve (one more
   /// back-substitution with the same factorisation), for O(h⁴) drift on fast chains.
   bool refine_prediction = true;
-  /// Active-set passes for one-sided rows (rows whose λ has the wrong sign are released).
+  /// Active-set passes for one-sided rows: rows whose λ has the wrong sign are released,
+  /// released rows that would be violated are re-activated (simulator.cpp); a step that has
+  /// not settled after this many solves keeps the last one and counts in
+  /// SimulationData::active_set_failures.
   int max_active_set_iterations = 16;
 };
 
@@ -61,6 +64,8 @@ struct SimulationData {
   std::vector<double> row_lambda;       ///< per row: λ of the last step (N or N·m)
   std::vector<RowKinematics> row_kin;   ///< per row: g and Jacobian at q_k of the last step (joint loads)
   std::vector<Pose> step_poses;         ///< per body: pose at q_k of the last step (joint loads)
+  int active_set_passes = 0;            ///< solves the last step's active set took (0: no rows)
+  long active_set_failures = 0;         ///< steps whose active set had not settled after max_active_set_iterations
 };
 
 class Simulator {
@@ -84,6 +89,10 @@ class Simulator {
   /// Length of the velocity/force vectors (Σ DOFs of the bodies).
   int dof_count() const { return static_cast<int>(f_.size()); }
   int row_count() const { return static_cast<int>(rows_.size()); }
+  /// Solves the last step's active set took, and the steps so far whose active set had not
+  /// settled within StepOptions::max_active_set_iterations.
+  int active_set_passes() const { return data_.active_set_passes; }
+  long active_set_failures() const { return data_.active_set_failures; }
 
   /// World-frame angular momentum of body b about its COG, kg·m²/s (rigid bodies only).
   Vec3 angular_momentum(int b) const;
@@ -134,6 +143,7 @@ class Simulator {
     double g_pred = 0.0;           // g at the predicted pose
     double defect = 0.0;           // predicted curvature defect δ
     double lambda = 0.0;
+    double b0 = 0.0;               // the row's right-hand side in the Schur form (before masking)
     bool active = true;
     int n_slots = 0;
     int slot_group[2] = {-1, -1};
@@ -181,6 +191,7 @@ class Simulator {
   Eigen::VectorXd f_;                // (6 nb) force, torque about the COG
   Eigen::VectorXd impulse_;          // (6 nb) Gᵀ hλ
   Eigen::VectorXd vstar_, vplus_;    // (6 nb)
+  Eigen::VectorXd dv_;               // (6 nb) M⁻¹Gᵀμ of the active rows (active-set check)
   Eigen::VectorXd b_, mu_;           // (rows), in Schur positions
   std::vector<Pose> pose_k_, pose_p_;  // at q_k and at the predicted q_k ⊕ h v_k
   std::vector<Quat> quat_k_, quat_p_;

@@ -153,6 +153,11 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   }
   if (progress && n_steps == 0) progress(total, total, "t = 0 s");
   m.n_records = static_cast<int>(record.time.size());
+  m.active_set_failures = sim->active_set_failures();
+  if (m.active_set_failures > 0)
+    s.warnings.push_back(fmt::format("the one-sided rows' active set had not settled after {} solves in {} of {} steps "
+                                     "(the last solve was kept)",
+                                     sc.options.max_active_set_iterations, m.active_set_failures, m.n_steps));
   m.step_time_mean = m.n_steps > 0 ? step_time_sum / static_cast<double>(m.n_steps) : 0.0;
   switch (s.termination) {
     case Termination::completed: s.message = fmt::format("{} steps to t = {:.6g} s", m.n_steps, m.duration); break;

@@ -78,6 +78,7 @@ std::string simulation_json(const SimulationSummary& m) {
   o.number("energy_drift_max", m.energy_drift_max);
   o.number("step_time_mean", m.step_time_mean).number("step_time_max", m.step_time_max);
   o.number("nan_time", m.nan_time);
+  o.integer("active_set_failures", m.active_set_failures);
   if (m.n_floating_bodies > 0) {
     o.integer("n_floating_bodies", m.n_floating_bodies).text("radiation", m.radiation);
     o.text("added_mass_infinite", m.added_mass_infinite).number("ogilvie_relative_spread", m.ogilvie_relative_spread);

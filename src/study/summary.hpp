@@ -89,6 +89,8 @@ struct SimulationSummary {
   double step_time_mean = 0.0;       ///< s per step (stepping and recording)
   double step_time_max = 0.0;
   double nan_time = std::numeric_limits<double>::quiet_NaN();  ///< s: first non-finite state (diverged)
+  /// Steps whose active set of one-sided rows had not settled (mbd::StepOptions::max_active_set_iterations).
+  long active_set_failures = 0;
   // Floating bodies (with `hydrodynamics`; n_floating_bodies = 0 otherwise).
   int n_floating_bodies = 0;
   std::string radiation;               ///< convolution | state_space | none

@@ -107,7 +107,9 @@ void compare(const std::string& database, const std::vector<std::string>& bodies
                                             d.dof_names[static_cast<std::size_t>(k)],
                                             against_database ? "database RAO" : "kernels' RAO");
       if (std::abs(fd) < kSmall * big) {
-        if (asserted) EXPECT_LE(std::abs(td - fd), kAmplitudeTol * big) << where << ": TD " << td << " FD " << fd;
+        if (asserted) {
+          EXPECT_LE(std::abs(td - fd), kAmplitudeTol * big) << where << ": TD " << td << " FD " << fd;
+        }
         continue;
       }
       const double da = std::abs(td) / std::abs(fd) - 1.0, dp = std::arg(td / fd);
