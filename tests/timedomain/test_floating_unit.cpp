@@ -177,6 +177,39 @@ TEST(FloatingSetup, CalmWaterIsEquilibriumAndAConstantLoadSinksByFOverC33) {
   }
 }
 
+// A floating body joins the multibody model like any rigid body: a 10 kg mass welded (fixed
+// joint) to the deck 0.5 m forward of the COG sinks the body by m g / C33 and trims it by
+// m g x / C55 (linear statics; the second-order terms are below 1e-3 of these).
+TEST(FloatingSetup, AWeldedDeckLoadSinksAndTrimsAsTheStaticsSay) {
+  const auto d = database();
+  abreast::mbd::Model m = model_with_body(d);
+  abreast::mbd::Body arm;
+  arm.name = "arm";
+  arm.mass = 10.0;
+  arm.inertia = abreast::mbd::Vec3(0.1, 0.1, 0.1).asDiagonal();
+  arm.position = td::database_cog(d, 0) + abreast::mbd::Vec3(0.5, 0.0, 0.05);
+  m.bodies.push_back(arm);
+  abreast::mbd::Joint weld;
+  weld.name = "weld";
+  weld.type = abreast::mbd::JointType::fixed;
+  weld.body1 = 0;
+  weld.body2 = 1;
+  weld.point1 = weld.point2 = arm.position;
+  m.joints.push_back(weld);
+  td::FloatingBody b = floating();
+  for (int k = 0; k < 6; ++k) b.linear_damping(k, k) = k < 3 ? 2 * std::sqrt(kC33 * 1200.0) : 2 * std::sqrt(5e4 * 1.02e4);
+  td::add_floating_bodies(d, {b}, std::nullopt, nullptr, {}, 0.005, m);
+  abreast::mbd::StepOptions so;
+  so.time_step = 0.005;
+  abreast::mbd::Simulator sim(m, so);
+  for (int k = 0; k < 4000; ++k) sim.step();
+  const double W = 10.0 * 9.81;
+  EXPECT_NEAR(sim.state()[0].position.z(), -W / kC33, 1e-3 * W / kC33);
+  const Eigen::AngleAxisd a(sim.state()[0].orientation);
+  const double pitch = (a.angle() * a.axis()).y();
+  EXPECT_NEAR(pitch, 0.5 * W / 5e4, 2e-3 * 0.5 * W / 5e4);
+}
+
 TEST(FloatingSetup, DriftIsASquaredTimesDAndNewmanInIrregularSeas) {
   const auto d = database();
   // Regular wave of 0.5 m at 1.1 rad/s, heading 90° (drift table ×2 there): F_j = A² D_j.
