@@ -68,7 +68,7 @@ std::unique_ptr<waves::Spectrum> spectrum_of(const YamlReader& y, const YAML::No
 
 double FloatingScenario::elevation(double x, double y, double t) const {
   if (!sea) return 0.0;
-  return timedomain::ramp_factor(t, sea->ramp) * sea->components.elevation(x, y, t);
+  return timedomain::ramp_factor(t, sea->ramp) * sea->elevation(x, y, t);
 }
 
 std::shared_ptr<FloatingScenario> parse_hydrodynamics(const YamlReader& y) {
@@ -220,7 +220,7 @@ void finish_floating(const YamlReader& y, FloatingScenario& f, Scenario& s) {
                                                    2 * std::numbers::pi), 0.0};
       sea.components = waves::WaveComponents({c}, beta, db.water_depth, db.g);
     } else if (type == "irregular") {
-      y.check_keys(w, ctx, {"type", "spectrum", "components", "seed", "heading_deg", "ramp", "band", "spacing"});
+      y.check_keys(w, ctx, {"type", "spectrum", "components", "seed", "heading_deg", "ramp", "band", "spacing", "spreading"});
       f.spectrum = spectrum_of(y, y.required(w, "spectrum", ctx), db.g);
       const double nc = y.optional_double(w, "components", ctx, 200);
       if (!(nc >= 1 && nc <= 100000 && nc == std::round(nc)))
@@ -251,8 +251,26 @@ void finish_floating(const YamlReader& y, FloatingScenario& f, Scenario& s) {
         else if (sp != "random_in_bin")
           throw InputError(y.where(w["spacing"]), "unknown spacing '" + sp + "' in waves", "random_in_bin or geometric");
       }
-      sea.components = waves::WaveComponents::from_spectrum(*f.spectrum, {lo, hi}, static_cast<int>(nc), beta,
-                                                            static_cast<std::uint64_t>(seed), so);
+      if (const YAML::Node sp = y.optional(w, "spreading"); sp.IsDefined()) {
+        const std::string sctx = "waves.spreading";
+        y.expect_map(sp, sctx);
+        y.check_keys(sp, sctx, {"type", "s", "directions"});
+        const std::string st = y.required_string(sp, "type", sctx);
+        if (st != "cos2s") throw InputError(y.where(sp["type"]), "unknown spreading type '" + st + "' in waves.spreading", "cos2s");
+        timedomain::Spreading spr;
+        spr.s = y.required_double(sp, "s", sctx);
+        if (!(spr.s > 0 && spr.s <= 1000))
+          throw InputError(y.where(sp["s"]), "key 's' in waves.spreading is out of range", "a spreading exponent 0 < s ≤ 1000");
+        const double nd = y.optional_double(sp, "directions", sctx, 11);
+        if (!(nd >= 1 && nd <= 361 && nd == std::round(nd)))
+          throw InputError(y.where(sp["directions"]), "key 'directions' in waves.spreading is not a whole number 1-361", "e.g. 11");
+        spr.directions = static_cast<int>(nd);
+        sea = timedomain::short_crested(*f.spectrum, {lo, hi}, static_cast<int>(nc), beta, static_cast<std::uint64_t>(seed),
+                                        spr, so, 0.0);
+      } else {
+        sea.components = waves::WaveComponents::from_spectrum(*f.spectrum, {lo, hi}, static_cast<int>(nc), beta,
+                                                              static_cast<std::uint64_t>(seed), so);
+      }
       sea.irregular = true;
     } else {
       throw InputError(y.where(w["type"]), "unknown wave type '" + type + "' in waves", "regular or irregular");

@@ -173,6 +173,51 @@ bool FloatingOptions::is_valid(std::string* why) const {
   return true;
 }
 
+double Sea::elevation(double x, double y, double t) const {
+  double e = components.elevation(x, y, t);
+  for (const auto& d : more_directions) e += d.elevation(x, y, t);
+  return e;
+}
+
+DirectionalWeights cos2s_directions(double mean_heading, const Spreading& sp) {
+  if (!(sp.s > 0) || !std::isfinite(sp.s) || sp.directions < 1)
+    throw std::invalid_argument(fmt::format("cos-2s spreading s = {}, {} directions (expected s > 0, ≥ 1 direction)", sp.s,
+                                            sp.directions));
+  // ∫_{−π}^{π} cos^{2s}(θ/2) dθ = 2√π Γ(s + ½)/Γ(s + 1).
+  const double norm = 2 * std::sqrt(std::numbers::pi) * std::exp(std::lgamma(sp.s + 0.5) - std::lgamma(sp.s + 1.0));
+  const auto D = [&](double d) { return std::pow(std::cos(0.5 * d), 2 * sp.s) / norm; };
+  const double half = std::min(std::numbers::pi, 2 * std::acos(std::pow(1e-3, 1.0 / (2 * sp.s))));
+  const double width = 2 * half / sp.directions;
+  DirectionalWeights w;
+  constexpr int kSimpson = 64;  // sub-intervals per bin (even): D is smooth
+  for (int j = 0; j < sp.directions; ++j) {
+    const double a = -half + j * width;
+    double sum = D(a) + D(a + width);
+    for (int k = 1; k < kSimpson; ++k) sum += (k % 2 ? 4.0 : 2.0) * D(a + k * width / kSimpson);
+    const double wj = sum * width / (3.0 * kSimpson);
+    w.heading.push_back(mean_heading + a + 0.5 * width);
+    w.weight.push_back(wj);
+    w.fraction += wj;
+  }
+  return w;
+}
+
+Sea short_crested(const waves::Spectrum& spectrum, waves::FrequencyBand band, int n, double mean_heading,
+                  std::uint64_t seed, const Spreading& sp, const waves::SynthesisOptions& options, double ramp) {
+  const DirectionalWeights dw = cos2s_directions(mean_heading, sp);
+  Sea sea{waves::WaveComponents({}, mean_heading), ramp, true, {}};
+  for (std::size_t j = 0; j < dw.heading.size(); ++j) {
+    const waves::WaveComponents full =
+        waves::WaveComponents::from_spectrum(spectrum, band, n, dw.heading[j], seed + j, options);
+    std::vector<waves::WaveComponent> scaled = full.components();
+    for (auto& c : scaled) c.amplitude *= std::sqrt(dw.weight[j]);
+    waves::WaveComponents d(std::move(scaled), dw.heading[j], options.depth, options.g);
+    if (j == 0) sea.components = std::move(d);
+    else sea.more_directions.push_back(std::move(d));
+  }
+  return sea;
+}
+
 double ramp_factor(double t, double ramp) {
   if (!(ramp > 0) || t >= ramp) return 1.0;
   if (t <= 0) return 0.0;
@@ -390,15 +435,39 @@ FloatingReport add_floating_bodies(const hydro::Database& db, const std::vector<
   }
   if (any_viscous) model.elements.push_back(std::make_shared<ViscousDampingForce>("viscous_damping", model_bodies, lin, quad));
 
-  // Waves.
+  // Waves: the components of every direction of the sea (one for a long-crested sea).
   if (sea) {
-    const auto& comps = sea->components.components();
-    if (comps.empty()) throw std::invalid_argument("the sea has no wave components");
+    std::vector<const waves::WaveComponents*> directions = {&sea->components};
+    for (const auto& d : sea->more_directions) directions.push_back(&d);
     double w_max = 0;
     std::vector<double> omega;
-    for (const auto& c : comps) {
-      omega.push_back(c.omega);
-      w_max = std::max(w_max, c.omega);
+    Eigen::MatrixXcd H(0, static_cast<Eigen::Index>(dofs.size()));
+    rep.wave_variance = 0;
+    for (const waves::WaveComponents* dir : directions) {
+      const auto& comps = dir->components();
+      if (comps.empty()) throw std::invalid_argument("the sea has no wave components");
+      std::vector<double> om;
+      for (const auto& c : comps) {
+        om.push_back(c.omega);
+        w_max = std::max(w_max, c.omega);
+      }
+      Eigen::MatrixXcd h;
+      try {
+        h = interpolate_excitation(db, dofs, om, dir->heading());
+      } catch (const std::invalid_argument& e) {
+        if (directions.size() == 1) throw;
+        double lo = directions.front()->heading(), hi = lo;
+        for (const auto* x : directions) lo = std::min(lo, x->heading()), hi = std::max(hi, x->heading());
+        throw std::invalid_argument(fmt::format("{}: a spread sea needs the database's headings to cover {:.4g}° to "
+                                                "{:.4g}° (its {} directions)",
+                                                e.what(), lo * 180 / std::numbers::pi, hi * 180 / std::numbers::pi,
+                                                directions.size()));
+      }
+      for (std::size_t c = 0; c < comps.size(); ++c) h.row(static_cast<Eigen::Index>(c)) *= dir->complex_amplitude(c);
+      H.conservativeResize(H.rows() + h.rows(), Eigen::NoChange);
+      H.bottomRows(h.rows()) = h;
+      omega.insert(omega.end(), om.begin(), om.end());
+      rep.wave_variance += dir->variance();
     }
     const double steps = 2 * std::numbers::pi / (w_max * time_step);
     if (steps < options.min_steps_per_period)
@@ -407,11 +476,9 @@ FloatingReport add_floating_bodies(const hydro::Database& db, const std::vector<
                                               "least {:g})",
                                               time_step, w_max, 2 * std::numbers::pi / w_max, steps,
                                               options.min_steps_per_period));
-    Eigen::MatrixXcd H = interpolate_excitation(db, dofs, omega, sea->components.heading());
-    for (std::size_t c = 0; c < comps.size(); ++c) H.row(static_cast<Eigen::Index>(c)) *= sea->components.complex_amplitude(c);
     model.elements.push_back(std::make_shared<WaveExcitationForce>("wave_excitation", model_bodies, omega, H, sea->ramp));
-    rep.n_components = static_cast<int>(comps.size());
-    rep.wave_variance = sea->components.variance();
+    rep.n_components = static_cast<int>(omega.size());
+    rep.n_directions = static_cast<int>(directions.size());
     if (spectrum) {
       const waves::SpectralMoments all = waves::spectrum_moments(*spectrum);
       const std::vector<double> grid{rep.band_lo, rep.band_hi}, ones{1.0, 1.0};
@@ -422,23 +489,29 @@ FloatingReport add_floating_bodies(const hydro::Database& db, const std::vector<
                                            "rad/s; the rest is not simulated",
                                            100 * rep.spectrum_fraction_in_band, rep.band_lo, rep.band_hi));
     }
+    // Drift: Newman's approximation per direction (pairs of components of different
+    // directions are left out: the database has no bidirectional drift).
     if (options.drift && db.drift_force.size() == db.omegas.size() && !db.drift_force.empty()) {
-      const HeadingBracket hb = bracket_heading(db, sea->components.heading());
-      Eigen::MatrixXd D(static_cast<Eigen::Index>(comps.size()), static_cast<Eigen::Index>(dofs.size()));
-      for (std::size_t j = 0; j < dofs.size(); ++j) {
-        const std::vector<double> v = drift_at(db, dofs[j], hb, comps);
-        for (std::size_t c = 0; c < comps.size(); ++c) D(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(j)) = v[c];
+      for (std::size_t k = 0; k < directions.size(); ++k) {
+        const auto& comps = directions[k]->components();
+        const double beta = directions[k]->heading();
+        const HeadingBracket hb = bracket_heading(db, beta);
+        Eigen::MatrixXd D(static_cast<Eigen::Index>(comps.size()), static_cast<Eigen::Index>(dofs.size()));
+        for (std::size_t j = 0; j < dofs.size(); ++j) {
+          const std::vector<double> v = drift_at(db, dofs[j], hb, comps);
+          for (std::size_t c = 0; c < comps.size(); ++c) D(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(j)) = v[c];
+        }
+        std::vector<std::vector<hydro::WaveComponent>> per_body;
+        for (const FloatingBody& b : bodies) {
+          const mbd::Vec3 p = database_cog(db, b.database_body);
+          std::vector<hydro::WaveComponent> cs;
+          for (const auto& c : comps)
+            cs.push_back({c.omega, c.amplitude, c.phase - c.k * (p.x() * std::cos(beta) + p.y() * std::sin(beta))});
+          per_body.push_back(std::move(cs));
+        }
+        const std::string name = k == 0 ? "wave_drift" : fmt::format("wave_drift_{}", k + 1);
+        model.elements.push_back(std::make_shared<WaveDriftForce>(name, model_bodies, per_body, D, sea->ramp));
       }
-      std::vector<std::vector<hydro::WaveComponent>> per_body;
-      const double beta = sea->components.heading();
-      for (const FloatingBody& b : bodies) {
-        const mbd::Vec3 p = database_cog(db, b.database_body);
-        std::vector<hydro::WaveComponent> cs;
-        for (const auto& c : comps)
-          cs.push_back({c.omega, c.amplitude, c.phase - c.k * (p.x() * std::cos(beta) + p.y() * std::sin(beta))});
-        per_body.push_back(std::move(cs));
-      }
-      model.elements.push_back(std::make_shared<WaveDriftForce>("wave_drift", model_bodies, per_body, D, sea->ramp));
       rep.drift_used = true;
     }
   }

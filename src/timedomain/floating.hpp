@@ -60,12 +60,37 @@ struct FloatingBody {
   Eigen::Matrix<double, 6, 6> quadratic_damping = Eigen::Matrix<double, 6, 6>::Zero();  ///< N·s²/m², …
 };
 
-/// The sea: long-crested components (one for a regular wave) and the ramp.
+/// The sea: long-crested components (one for a regular wave) and the ramp; a short-crested
+/// sea adds the components of its other directions (each set with its own heading and
+/// amplitudes a_i √w_j of its direction's weight: short_crested()).
 struct Sea {
   waves::WaveComponents components;
   double ramp = 0.0;       ///< s, ≥ 0
-  bool irregular = false;  ///< drift: Newman's slow drift (true) or the mean drift A² D (false)
+  bool irregular = false;  ///< an irregular sea (for reporting)
+  std::vector<waves::WaveComponents> more_directions;
+  /// η(x, y, t) of all directions, without the ramp, m.
+  double elevation(double x, double y, double t) const;
 };
+
+/// cos-2s spreading (Longuet-Higgins, Cartwright & Smith 1963; DNV-RP-C205 (2019) §3.5.8):
+/// D(θ) = C(s) cos^{2s}((θ − θ₀)/2), |θ − θ₀| ≤ π, ∫D dθ = 1. The directions are the centres
+/// of `directions` equal bins over |θ − θ₀| ≤ Δ, Δ = 2 acos(10^{−3/(2s)}) (where D falls to
+/// 1e-3 of its peak; at most π), each with the weight w_j = ∫_bin D dθ; `fraction` =
+/// Σ w_j (the spectrum's share the bins hold). Each direction gets its own random phases and
+/// frequencies (seed + j).
+struct Spreading {
+  double s = 0.0;       ///< > 0
+  int directions = 11;  ///< ≥ 1, odd keeps θ₀ itself
+};
+struct DirectionalWeights {
+  std::vector<double> heading, weight;  ///< rad, and Σ weight = fraction
+  double fraction = 0.0;
+};
+DirectionalWeights cos2s_directions(double mean_heading, const Spreading& sp);
+/// A short-crested irregular sea: every direction of cos2s_directions a set of `n`
+/// components of the spectrum scaled by its weight (S w_j), seeds seed, seed + 1, …
+Sea short_crested(const waves::Spectrum& spectrum, waves::FrequencyBand band, int n, double mean_heading,
+                  std::uint64_t seed, const Spreading& sp, const waves::SynthesisOptions& options, double ramp);
 
 /// Which A∞ goes into the mass block.
 enum class AddedMassInfinite {
@@ -109,7 +134,8 @@ struct FloatingReport {
   RetardationKernels kernels;                ///< K(t) (empty with radiation none)
   std::optional<StateSpaceFit> fit;          ///< with state_space
   double band_lo = 0.0, band_hi = 0.0;       ///< rad/s: the database's finite band
-  int n_components = 0;
+  int n_components = 0;                      ///< all directions
+  int n_directions = 0;
   double wave_variance = 0.0;                ///< m², Σ a_i²/2 of the components
   double spectrum_fraction_in_band = 1.0;    ///< m0 inside the band / m0 of the spectrum (irregular)
   bool drift_used = false;

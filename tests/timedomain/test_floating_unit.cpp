@@ -37,7 +37,8 @@ double f_tilde(double omega, double beta) { return 100.0 * omega + 30.0 * beta; 
 double damping(double omega) { return 5.0 * omega * std::exp(-omega); }             // B(ω) smooth, small: A(ω) ≈ const
 
 // One body, 6 DOFs, ω = 0.2 … 4 every 0.05 and ∞, headings 0 and 90°.
-abreast::hydro::Database database(bool with_infinite = true, double inconsistent_infinite = 0.0) {
+abreast::hydro::Database database(bool with_infinite = true, double inconsistent_infinite = 0.0,
+                                  std::vector<double> headings = {0.0, std::numbers::pi / 2}) {
   abreast::hydro::Database d;
   d.body_names = {"b"};
   d.body_positions = {Eigen::Vector3d(kX, kY, 0.0)};
@@ -45,7 +46,7 @@ abreast::hydro::Database database(bool with_infinite = true, double inconsistent
   for (const char* n : {"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"}) d.dof_names.push_back(std::string("b__") + n);
   for (int k = 4; k <= 80; ++k) d.omegas.push_back(0.05 * k);
   if (with_infinite) d.omegas.push_back(kInf);
-  d.headings = {0.0, std::numbers::pi / 2};
+  d.headings = headings;
   d.water_depth = kInf;
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(6, 6);
   M.diagonal() << kMass, kMass, kMass, 1e4, 1e4, 1e4;
@@ -63,11 +64,12 @@ abreast::hydro::Database database(bool with_infinite = true, double inconsistent
     if (std::isinf(w)) A += inconsistent_infinite * Eigen::MatrixXd::Identity(6, 6);
     d.added_mass.push_back(A);
     d.radiation_damping.push_back(B);
-    Eigen::MatrixXcd fk = Eigen::MatrixXcd::Zero(2, 6), dif = Eigen::MatrixXcd::Zero(2, 6);
-    Eigen::MatrixXd drift = Eigen::MatrixXd::Zero(2, 6);
+    const auto nh = static_cast<Eigen::Index>(d.headings.size());
+    Eigen::MatrixXcd fk = Eigen::MatrixXcd::Zero(nh, 6), dif = Eigen::MatrixXcd::Zero(nh, 6);
+    Eigen::MatrixXd drift = Eigen::MatrixXd::Zero(nh, 6);
     if (!std::isinf(w)) {
       const double k = abreast::waves::wave_number(w);
-      for (int h = 0; h < 2; ++h) {
+      for (int h = 0; h < nh; ++h) {
         const double beta = d.headings[static_cast<std::size_t>(h)];
         const cd phase = std::exp(cd(0, k * (kX * std::cos(beta) + kY * std::sin(beta))));
         for (int j = 0; j < 6; ++j) {
@@ -253,6 +255,54 @@ TEST(FloatingSetup, DriftIsASquaredTimesDAndNewmanInIrregularSeas) {
       EXPECT_NEAR(F[2], expected, 1e-9 * std::abs(expected)) << t;
     }
   }
+}
+
+// cos-2s spreading: the direction bins hold all but the tails of D (where D < 1e-3 of its
+// peak), are symmetric about the mean, and their mean cosine is s/(s + 1) (the moment of D
+// behind DNV-RP-C205's spread σ = √(2/(s+1))); the short-crested sea's variance is the
+// long-crested one's times that fraction, and every direction enters the excitation.
+TEST(FloatingSetup, CosTwoSSpreadingWeightsAndShortCrestedSea) {
+  for (const double s : {1.0, 4.0, 15.0}) {
+    const td::DirectionalWeights w = td::cos2s_directions(0.3, {s, 41});
+    double c = 0, m = 0;
+    for (std::size_t j = 0; j < w.weight.size(); ++j) {
+      c += w.weight[j] * std::cos(w.heading[j] - 0.3);
+      m += w.weight[j] * (w.heading[j] - 0.3);
+      EXPECT_NEAR(w.weight[j], w.weight[w.weight.size() - 1 - j], 1e-12);
+    }
+    EXPECT_GT(w.fraction, 0.995) << s;
+    EXPECT_LE(w.fraction, 1.0 + 1e-12) << s;
+    EXPECT_NEAR(m / w.fraction, 0.0, 1e-12) << s;
+    // midpoint directions of 41 bins: the mean cosine within 0.2 % of the exact moment
+    // (the midpoint rule's width²/24 = 0.09 % at s = 1)
+    EXPECT_NEAR(c / w.fraction, s / (s + 1), 2e-3 * s / (s + 1)) << s;
+  }
+  const abreast::waves::Jonswap spec(2.0, 6.0);
+  std::vector<double> every_15deg;
+  for (int h = -12; h <= 12; ++h) every_15deg.push_back(h * std::numbers::pi / 12);
+  const auto d = database(true, 0.0, every_15deg);
+  {  // the database must cover the spread
+    abreast::mbd::Model m0 = model_with_body(database());
+    const td::Sea wide = td::short_crested(spec, {0.3, 3.9}, 10, std::numbers::pi / 4, 5, {6.0, 9}, {}, 0.0);
+    try {
+      td::add_floating_bodies(database(), {floating()}, wide, &spec, {}, 0.01, m0);
+      ADD_FAILURE() << "no throw";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("a spread sea needs the database's headings to cover"), std::string::npos) << e.what();
+    }
+  }
+  const td::Sea sea = td::short_crested(spec, {0.3, 3.9}, 100, std::numbers::pi / 4, 5, {6.0, 9}, {}, 0.0);
+  ASSERT_EQ(sea.more_directions.size(), 8u);
+  const td::DirectionalWeights w = td::cos2s_directions(std::numbers::pi / 4, {6.0, 9});
+  double var = sea.components.variance();
+  for (const auto& dir : sea.more_directions) var += dir.variance();
+  const auto one = abreast::waves::WaveComponents::from_spectrum(spec, {0.3, 3.9}, 100, 0.0, 5);
+  EXPECT_NEAR(var, w.fraction * one.variance(), 0.05 * one.variance()) << "random frequencies per direction";
+  abreast::mbd::Model m = model_with_body(d);
+  const td::FloatingReport r = td::add_floating_bodies(d, {floating()}, sea, &spec, {}, 0.01, m);
+  EXPECT_EQ(r.n_directions, 9);
+  EXPECT_EQ(r.n_components, 900);
+  EXPECT_NEAR(r.wave_variance, var, 1e-12 * var);
 }
 
 TEST(FloatingSetup, InfiniteFrequencyAddedMassChoice) {
