@@ -75,6 +75,7 @@ endfunction()
 abreast_module(core)
 abreast_module(mesh DEPS abreast_core)
 abreast_module(hydrostatics DEPS abreast_mesh)
+abreast_module(stability DEPS abreast_mesh)
 abreast_module(green DEPS abreast_core OpenMP::OpenMP_CXX)
 abreast_module(waves DEPS abreast_core)
 abreast_module(bem DEPS abreast_mesh abreast_green abreast_waves OpenMP::OpenMP_CXX
@@ -93,7 +94,7 @@ abreast_module(api DEPS abreast_study abreast_io abreast_hydro abreast_waves abr
 
 # Every module but the CLI, for the command and the tests; cmake/install.cmake combines
 # their objects into the installed libabreast.a.
-set(ABREAST_LIBRARY_MODULES core mesh hydrostatics green waves bem hydro mbd timedomain io study api)
+set(ABREAST_LIBRARY_MODULES core mesh hydrostatics stability green waves bem hydro mbd timedomain io study api)
 add_library(abreast_lib INTERFACE)
 foreach(m ${ABREAST_LIBRARY_MODULES})
   target_link_libraries(abreast_lib INTERFACE abreast_${m})

@@ -1,0 +1,3 @@
+# Ship stability (src/stability, issue 13): closed-hull hydrostatics at any attitude, GZ and
+# equilibrium against closed forms (box, cube, circular cylinder).
+abreast_test(test_stability unit ${CMAKE_CURRENT_LIST_DIR}/test_hull.cpp DEPS abreast_stability)
