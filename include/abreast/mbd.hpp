@@ -8,6 +8,12 @@
 // pointer, so copies are cheap and internals can change). Conventions: SI units, z up,
 // global frame; orientations are unit quaternions body → global with w first; a joint's
 // load is the force and moment that its body1 exerts on its body2 at the joint point.
+// Floating bodies (a scenario with `hydrodynamics`, the Cummins equation of
+// docs/theory_timedomain.md §8): `motion` is the COG's displacement from t = 0 (global, m)
+// and roll, pitch, yaw of R R₀ᵀ with R = Rz(yaw) Ry(pitch) Rx(roll) (rad); each force
+// component is the force at the COG (N) and the moment about it (N·m), global axes, DOF
+// order surge, sway, heave, roll, pitch, yaw; matrices over the floating DOFs (A∞, K(t))
+// are indexed (influenced i, radiating j), as FrequencyResults' added_mass.
 // Self-contained: includes Eigen, the standard library and abreast/bem.hpp (for
 // RunOptions) only.
 #pragma once
@@ -55,8 +61,31 @@ Scenario load_scenario(const std::filesystem::path& path);
 /// @throws InputError as load_scenario.
 Scenario parse_scenario(const std::string& text, const std::string& name = "<scenario>");
 
+/// What the set-up of the floating bodies used and found (timedomain::add_floating_bodies;
+/// the file's added_mass_infinite, kernel_time, retardation_kernel and its attributes, the
+/// run summary's fields). n_bodies = 0 and everything empty without floating bodies.
+struct FloatingSetup {
+  int n_bodies = 0;                         ///< floating bodies
+  std::vector<std::string> dofs;            ///< BODY__Surge … of the floating bodies (6 per body): the matrices' order
+  std::string radiation;                    ///< convolution | state_space | none
+  std::string added_mass_infinite_source;   ///< bem (the database's ω = ∞ result) | ogilvie
+  Eigen::MatrixXd added_mass_infinite;      ///< A∞ in the mass block, n × n (kg, kg·m, kg·m²)
+  double ogilvie_relative_spread = 0.0;     ///< of Ogilvie's A∞ over the band
+  double ogilvie_relative_difference = 0.0; ///< Ogilvie's vs the database's A(∞); NaN without one
+  Eigen::VectorXd kernel_time;              ///< s, t_k = k Δt from 0 (empty with radiation none)
+  std::vector<Eigen::MatrixXd> retardation_kernel;  ///< K(t_k) = (2/π)∫B(ω) cos ωt dω, n × n each
+  double kernel_memory = 0.0;               ///< s, the memory window
+  int state_space_states = 0;               ///< radiation state_space: total states of the fit
+  double state_space_max_error = 0.0;       ///< worst kernel-entry error of the fit
+  double state_space_passivity_margin = 0.0;
+  double state_space_band_error = 0.0;      ///< max |Re K_fit(iω) − B(ω)| over the band, relative
+  int wave_components = 0;                  ///< components of the sea (0: calm water)
+  double wave_variance = 0.0;               ///< m², Σ a_i²/2
+  bool drift = false;                       ///< mean / slow drift applied
+};
+
 /// Time histories of a run, one record every output_step from t = 0 (and the last step).
-/// Per body / joint, matrices with one row per record.
+/// Per body / joint / force element, matrices with one row per record.
 struct SimulationResults {
   std::string scenario_file;                  ///< where the scenario came from
   double time_step = 0.0;                     ///< s
@@ -71,6 +100,28 @@ struct SimulationResults {
   Eigen::VectorXd kinetic_energy;             ///< J
   Eigen::VectorXd potential_energy;           ///< gravity and elastic, J
   Eigen::VectorXd constraint_violation;       ///< max |g| over the hard joint rows, m or rad
+
+  // Energy and power budget per force element (docs/multibody.md, "Energy and power"):
+  // columns in force_elements order (Scenario::force_names).
+  std::vector<std::string> force_elements;    ///< names
+  Eigen::MatrixXd element_force;              ///< tension (spring, hawser), reaction (fender) or |F|, N
+  Eigen::MatrixXd element_energy;             ///< energy stored in the element, J
+  Eigen::MatrixXd element_power_conservative; ///< −dV/dt, W
+  Eigen::MatrixXd element_power_non_conservative;  ///< damping and applied loads on the bodies, W
+  Eigen::VectorXd power_conservative;         ///< Σ element_power_conservative, W
+  Eigen::VectorXd power_non_conservative;     ///< Σ element_power_non_conservative = d(kinetic + potential)/dt, W
+
+  // Floating bodies (empty without them): per body (every body of the scenario), n_times × 6.
+  using Dof6 = Eigen::Matrix<double, Eigen::Dynamic, 6>;
+  std::vector<Dof6> motion;                   ///< COG displacement from t = 0 (m), roll, pitch, yaw (rad)
+  std::vector<Dof6> excitation_force;         ///< first-order wave excitation (ramped), N and N·m
+  std::vector<Dof6> radiation_force;          ///< memory part −μ(t) (the A∞ part is in the mass block)
+  std::vector<Dof6> hydrostatic_force;        ///< −C Δx plus the buoyancy at rest
+  std::vector<Dof6> drift_force;              ///< mean / Newman slow drift
+  std::vector<Dof6> viscous_force;            ///< linear and quadratic viscous damping
+  Eigen::MatrixX2d points;                    ///< wave gauges (x, y), m, one row each
+  Eigen::MatrixXd wave_elevation;             ///< incident η at the gauges, m, n_times × points
+  FloatingSetup floating;                     ///< the set-up (n_bodies = 0 without water)
 
   // Run summary (docs/interfaces.md "Run summary"), written to the file's attributes.
   std::string summary_json;                   ///< one JSON object: what the run used and how it ended
@@ -89,8 +140,12 @@ struct SimulationResults {
 SimulationResults run_simulation(const Scenario& scenario, const RunOptions& options = {});
 
 /// Writes the time histories as `abreast simulate -o` does (NetCDF: dims time, body,
-/// joint, xyz, quat), atomically. @throws std::invalid_argument on inconsistent sizes,
-/// std::runtime_error on a NetCDF failure.
+/// joint, xyz, quat; force_element with the budget, when given; dof, point, influenced_dof,
+/// radiating_dof, kernel_time with floating bodies), atomically: the results of
+/// run_simulation give the command's file. The file's kernel_time is k·Δt with Δt =
+/// floating.kernel_time(1). @throws std::invalid_argument on inconsistent sizes (a budget or
+/// floating part given in part, kernel_time not k·Δt to 1e-9 relative), std::runtime_error
+/// on a NetCDF failure.
 void write_simulation(const SimulationResults& results, const std::filesystem::path& path);
 
 }  // namespace abreast

@@ -15,7 +15,8 @@
 //  - the study calls: a case as a struct and the same case as YAML text give the same
 //    numbers (the same code on the same mesh: bit-identical in one process, compared
 //    exactly); the pendulum run of run_simulation + write_simulation equals `abreast
-//    simulate`'s file exactly (the same single-threaded stepper), and the rod's centre
+//    simulate`'s file exactly, every variable and attribute but the timings (the same
+//    single-threaded stepper; the floating barge: test_api_floating.cpp), and the rod's centre
 //    stays 0.5 m from the hinge (to 1e-8 m: measured 1.6e-9 m over 5 s with the SPOOK
 //    drift corrections of docs/multibody.md, h = 1 ms).
 #include <cmath>
@@ -23,10 +24,10 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
-#include <netcdf.h>
 
 #include "abreast/abreast.hpp"
 #include "cli/run_command.hpp"  // runs the built `abreast` command (tests/cli)
+#include "install/netcdf_compare.hpp"
 
 namespace {
 
@@ -294,24 +295,6 @@ TEST(ApiSolve, BadCaseValuesAreInputErrorsNamingTheMember) {
   EXPECT_THROW(abreast::solve(cylinder_case(), o), std::invalid_argument);
 }
 
-std::vector<double> read_variable(const fs::path& file, const char* name) {
-  int id = -1, var = -1, ndims = 0;
-  EXPECT_EQ(nc_open(file.c_str(), NC_NOWRITE, &id), NC_NOERR) << file;
-  EXPECT_EQ(nc_inq_varid(id, name, &var), NC_NOERR) << name;
-  int dims[NC_MAX_VAR_DIMS];
-  nc_inq_var(id, var, nullptr, nullptr, &ndims, dims, nullptr);
-  std::size_t n = 1;
-  for (int d = 0; d < ndims; ++d) {
-    std::size_t len = 0;
-    nc_inq_dimlen(id, dims[d], &len);
-    n *= len;
-  }
-  std::vector<double> v(n);
-  nc_get_var_double(id, var, v.data());
-  nc_close(id);
-  return v;
-}
-
 TEST(ApiMbd, PendulumRunEqualsTheCommandsFile) {
   const fs::path dir = temp_dir("sim");
   const fs::path scenario = fs::path(ABREAST_SOURCE_DIR) / "examples/pendulum.yaml";
@@ -328,14 +311,21 @@ TEST(ApiMbd, PendulumRunEqualsTheCommandsFile) {
   EXPECT_LE((radius.array() - 0.5).abs().maxCoeff(), 1e-8);  // measured 1.6e-9 m over the 5 s
   EXPECT_GT(r.constraint_violation_max, 0.0);
   EXPECT_LT(r.constraint_violation_max, 1e-8);  // measured 5.9e-10 m
+  // No water: the floating part is empty; the budget is there (no force elements: zero power).
+  EXPECT_TRUE(r.motion.empty() && r.excitation_force.empty() && r.viscous_force.empty());
+  EXPECT_EQ(r.points.rows(), 0);
+  EXPECT_EQ(r.wave_elevation.size(), 0);
+  EXPECT_EQ(r.floating.n_bodies, 0);
+  EXPECT_TRUE(r.floating.dofs.empty() && r.floating.retardation_kernel.empty());
+  EXPECT_TRUE(r.force_elements.empty());
+  ASSERT_EQ(r.power_non_conservative.size(), r.time.size());
+  EXPECT_EQ(r.power_non_conservative.cwiseAbs().maxCoeff(), 0.0);
   abreast::write_simulation(r, dir / "api.nc");
   const abreast::test::CommandResult cli =
       abreast::test::run_abreast("simulate '" + scenario.string() + "' -o cli.nc --quiet", dir);
   ASSERT_EQ(cli.exit_code, 0) << cli.err;
-  for (const char* v : {"time", "position", "orientation", "velocity", "angular_velocity", "joint_force",
-                        "joint_torque", "kinetic_energy", "potential_energy", "constraint_violation"}) {
-    EXPECT_EQ(read_variable(dir / "api.nc", v), read_variable(dir / "cli.nc", v)) << v;
-  }
+  // Every variable (the element budget included) and attribute but the run's timings.
+  abreast::test::expect_same_file(dir / "api.nc", dir / "cli.nc", {"wall_time_s", "summary"});
   EXPECT_THROW(abreast::run_simulation(abreast::Scenario{}), std::invalid_argument);
   fs::remove_all(dir);
 }

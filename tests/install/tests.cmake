@@ -3,6 +3,19 @@
 
 abreast_test(test_api unit ${CMAKE_CURRENT_LIST_DIR}/test_api.cpp DEPS abreast_api)
 
+# The floating barge through the public API (run_simulation + write_simulation = the file of
+# `abreast simulate`), on the database of the fixture `timedomain_databases`
+# (tests/timedomain/tests.cmake, included after this file: its ABREAST_TD_DATABASES is this folder).
+add_executable(test_api_floating ${CMAKE_CURRENT_LIST_DIR}/test_api_floating.cpp)
+target_compile_options(test_api_floating PRIVATE ${ABREAST_WARNINGS})
+target_include_directories(test_api_floating PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_compile_definitions(test_api_floating PRIVATE ABREAST_TD_DATABASES="${CMAKE_BINARY_DIR}/timedomain_databases"
+  ABREAST_BINARY="$<TARGET_FILE:abreast>")
+target_link_libraries(test_api_floating PRIVATE abreast_api GTest::gtest GTest::gtest_main)
+add_dependencies(test_api_floating abreast)
+gtest_discover_tests(test_api_floating PROPERTIES LABELS validation FIXTURES_REQUIRED timedomain_databases
+  DISCOVERY_TIMEOUT 60)
+
 # Each public header compiled alone, in a translation unit that includes it (twice: the
 # include guard) and nothing else, with only include/ and Eigen on the include path: a
 # header that needs anything from src/ or another library fails here. The fixture
