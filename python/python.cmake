@@ -94,6 +94,9 @@ if(ABREAST_BUILD_TESTS)
       # `cmake --install` of this build tree writes build/install_manifest.txt, as the C++
       # install test does: one at a time under ctest -j.
       set_tests_properties(python.${_stem} PROPERTIES RESOURCE_LOCK abreast_install_tree)
+    elseif(_stem STREQUAL "test_simulate_floating_validation")
+      # Floats a barge on the database the time-domain fixture writes (tests/timedomain/tests.cmake).
+      set_tests_properties(python.${_stem} PROPERTIES FIXTURES_REQUIRED timedomain_databases)
     endif()
   endforeach()
 endif()

@@ -185,7 +185,11 @@ def simulate(scenario=None, *, text=None, source=None, quiet=False, progress=Non
     kinetic_energy and potential_energy (J), constraint_violation (m or rad), and per force
     element (dim force_element) element_force (N), element_energy (J),
     element_power_conservative and element_power_non_conservative (W) with their sums
-    power_conservative and power_non_conservative (docs/multibody.md). Input and
+    power_conservative and power_non_conservative (docs/multibody.md); with floating
+    bodies motion (time, body, dof: m and rad), the force components excitation_force,
+    radiation_force, hydrostatic_force, drift_force, viscous_force (time, body, dof),
+    wave_elevation (time, point), added_mass_infinite and retardation_kernel (kernel_time,
+    radiating_dof, influenced_dof) (docs/python.md). Input and
     options as :func:`solve`; ``{k: v.values for k, v in ds.items()}`` gives a dict of numpy
     arrays."""
     kind, value, name = _case_input(scenario, text, source)
