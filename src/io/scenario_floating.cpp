@@ -209,7 +209,7 @@ void finish_floating(const YamlReader& y, FloatingScenario& f, Scenario& s) {
     y.expect_map(w, ctx);
     const std::string type = y.required_string(w, "type", ctx);
     const double beta = y.required_double(w, "heading_deg", ctx) * std::numbers::pi / 180.0;
-    timedomain::Sea sea{waves::WaveComponents({}, 0.0), 0.0, false};
+    timedomain::Sea sea{waves::WaveComponents({}, 0.0), 0.0, false, {}};
     if (type == "regular") {
       y.check_keys(w, ctx, {"type", "amplitude", "omega", "heading_deg", "phase_deg", "ramp"});
       const double a = y.required_double(w, "amplitude", ctx), om = y.required_double(w, "omega", ctx);

@@ -104,7 +104,9 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   m.energy_initial = sim->kinetic_energy() + sim->potential_energy();
   m.energy_final = m.energy_initial;
   m.constraint_violation_max = sim->constraint_violation();
-  s.setup_time = seconds_since(t0);
+  // The floating bodies were set up when the scenario was read (kernels, state-space fit).
+  const double floating_setup = sc.floating ? sc.floating->report.setup_time_s : 0.0;
+  s.setup_time = seconds_since(t0) + floating_setup;
 
   const int total = static_cast<int>(std::min<long>(std::max(n_steps, 1L), options.progress_updates));
   int reported = 0;
@@ -167,7 +169,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
                               m.n_steps, n_steps, options.max_wall_time_s);
       break;
   }
-  s.total_time = seconds_since(t0);
+  s.total_time = seconds_since(t0) + floating_setup;
   s.peak_memory_mb = peak_memory_mb();
   return result;
 }

@@ -2,6 +2,7 @@
 #include "timedomain/floating.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -303,6 +304,7 @@ FloatingReport add_floating_bodies(const hydro::Database& db, const std::vector<
   if (!(time_step > 0) || !std::isfinite(time_step))
     throw std::invalid_argument(fmt::format("time step {} s (expected > 0)", time_step));
   if (bodies.empty()) throw std::invalid_argument("no floating bodies");
+  const auto t0 = std::chrono::steady_clock::now();
   FloatingReport rep;
   rep.n_bodies = static_cast<int>(bodies.size());
   rep.n_dofs = 6 * rep.n_bodies;
@@ -419,7 +421,7 @@ FloatingReport add_floating_bodies(const hydro::Database& db, const std::vector<
       memory = std::make_unique<DirectConvolution>(rep.kernels);
     } else {
       rep.fit = fit_state_space(rep.kernels, options.state_space);
-      for (const auto& w : rep.fit->warnings) rep.warnings.push_back("state space: " + w);
+      rep.warnings.insert(rep.warnings.end(), rep.fit->warnings.begin(), rep.fit->warnings.end());  // "state space: …"
       memory = std::make_unique<StateSpaceMemory>(*rep.fit, time_step);
     }
     model.elements.push_back(std::make_shared<RadiationForce>("radiation", model_bodies, std::move(memory)));
@@ -515,6 +517,7 @@ FloatingReport add_floating_bodies(const hydro::Database& db, const std::vector<
       rep.drift_used = true;
     }
   }
+  rep.setup_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
 }
 

@@ -139,6 +139,7 @@ struct FloatingReport {
   double wave_variance = 0.0;                ///< m², Σ a_i²/2 of the components
   double spectrum_fraction_in_band = 1.0;    ///< m0 inside the band / m0 of the spectrum (irregular)
   bool drift_used = false;
+  double setup_time_s = 0.0;                 ///< s: kernels, fit, interpolation (the set-up's wall time)
   std::vector<std::string> warnings;
 };
 
