@@ -1,3 +1,4 @@
 # Ship stability (src/stability, issue 13): closed-hull hydrostatics at any attitude, GZ and
 # equilibrium against closed forms (box, cube, circular cylinder).
-abreast_test(test_stability unit ${CMAKE_CURRENT_LIST_DIR}/test_hull.cpp DEPS abreast_stability)
+abreast_test(test_stability unit ${CMAKE_CURRENT_LIST_DIR}/test_hull.cpp ${CMAKE_CURRENT_LIST_DIR}/test_loading.cpp
+  DEPS abreast_stability)
