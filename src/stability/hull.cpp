@@ -197,7 +197,7 @@ Eigen::Vector3d residual(const ClosedHull& hull, double volume, const Vec3& G, c
 }
 
 constexpr int kMaxNewton = 60;
-constexpr int kBisection = 60;        // halvings of the draft bracket: below 1e-15 of the hull's size
+constexpr int kBisection = 60;        // Newton/bisection steps on the draft at most (a few suffice)
 constexpr double kVolumeTol = 1e-13;  // relative
 constexpr double kLeverTol = 1e-12;   // relative to the hull's size
 
@@ -207,9 +207,10 @@ Floating solve(const ClosedHull& hull, double volume, const Vec3& G, Attitude a,
                                             "{} m³: the loading condition sinks the ship)",
                                             hull.name(), volume, hull.volume()));
   const double size = (hull.hi() - hull.lo()).norm();
-  // Start from the draft that floats the volume at the starting heel and trim (V(T) is
-  // monotone: bisection between the hull's lowest and highest points along n), so that
-  // Newton never starts with the hull out of the water or under it (no waterplane: dV/dT = 0).
+  // Start from the draft that floats the volume at the starting heel and trim: Newton on
+  // V(T) with dV/dT = A_W, safeguarded by the bracket [lowest, highest point along n] (V is
+  // monotone in T), so that the main iteration never starts with the hull out of the water or
+  // under it (no waterplane: dV/dT = 0).
   {
     const Vec3 n = rotation(a).transpose() * Vec3::UnitZ();
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -220,12 +221,18 @@ Floating solve(const ClosedHull& hull, double volume, const Vec3& G, Attitude a,
           lo = std::min(lo, h);
           hi = std::max(hi, h);
         }
+    double T = a.draft > lo && a.draft < hi ? a.draft : lo + (hi - lo) * volume / hull.volume();
     for (int i = 0; i < kBisection; ++i) {
       Attitude m = a;
-      m.draft = 0.5 * (lo + hi);
-      (hull.immersed(m).volume < volume ? lo : hi) = m.draft;
+      m.draft = T;
+      const Immersed im0 = hull.immersed(m);
+      const double dv = im0.volume - volume;
+      if (std::abs(dv) <= kVolumeTol * volume) break;
+      (dv < 0 ? lo : hi) = T;
+      const double newton = im0.waterplane_area > 0 ? T - dv / im0.waterplane_area : 0.5 * (lo + hi);
+      T = newton > lo && newton < hi ? newton : 0.5 * (lo + hi);
     }
-    a.draft = 0.5 * (lo + hi);
+    a.draft = T;
   }
   Floating out;
   Immersed im;
