@@ -83,11 +83,11 @@ abreast_module(bem DEPS abreast_mesh abreast_green abreast_waves OpenMP::OpenMP_
 abreast_module(hydro DEPS abreast_bem abreast_waves)
 abreast_module(mbd DEPS abreast_core)
 abreast_module(timedomain DEPS abreast_core abreast_mbd abreast_waves abreast_hydro)
-abreast_module(io DEPS abreast_mesh abreast_hydrostatics abreast_mbd abreast_bem abreast_hydro abreast_timedomain
+abreast_module(io DEPS abreast_mesh abreast_hydrostatics abreast_stability abreast_mbd abreast_bem abreast_hydro abreast_timedomain
   yaml-cpp PkgConfig::NETCDF)
 # Studies (a frequency sweep, a simulation) as library calls: the CLI and the Python module
 # parse, call and print (docs/architecture.md).
-abreast_module(study DEPS abreast_io abreast_bem abreast_hydro abreast_mbd abreast_waves abreast_timedomain)
+abreast_module(study DEPS abreast_io abreast_bem abreast_hydro abreast_mbd abreast_waves abreast_timedomain abreast_stability)
 # The public API (include/abreast/*.hpp, docs/library.md): value types converted to and
 # from the internal ones, calls into the modules and the studies.
 abreast_module(api DEPS abreast_study abreast_io abreast_hydro abreast_waves abreast_mbd)

@@ -1,0 +1,209 @@
+// See stability_case.hpp.
+#include "io/stability_case.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "core/error.hpp"
+#include "io/yaml_util.hpp"
+#include "mesh/mesh_io.hpp"
+
+namespace abreast::io {
+namespace {
+
+std::string item(const std::string& list, std::size_t i) { return list + "[" + std::to_string(i) + "]"; }
+
+std::shared_ptr<const stability::ClosedHull> hull_of(const YamlReader& y, const YAML::Node& n, const std::string& ctx,
+                                                     const std::string& name) {
+  y.expect_map(n, ctx);
+  y.check_keys(n, ctx, {"box", "file", "ship"});
+  try {
+    if (const YAML::Node b = y.optional(n, "box"); b.IsDefined()) {
+      const std::string bctx = ctx + ".box";
+      y.check_keys(b, bctx, {"length", "beam", "depth", "panels"});
+      const double L = y.required_double(b, "length", bctx), B = y.required_double(b, "beam", bctx),
+                   D = y.required_double(b, "depth", bctx);
+      for (const auto& [k, v] : {std::pair{"length", L}, {"beam", B}, {"depth", D}})
+        if (!(v > 0)) throw InputError(y.where(b[k]), fmt::format("key '{}' in {} is not positive", k, bctx), "a length > 0 m");
+      return std::make_shared<const stability::ClosedHull>(stability::make_closed_box(L, B, D, 20, 8, 6), name);
+    }
+    if (const YAML::Node f = y.optional(n, "file"); f.IsDefined()) {
+      std::filesystem::path p = y.to_string(f, YamlReader::key_in("file", ctx));
+      if (p.is_relative()) p = std::filesystem::path(y.file()).parent_path() / p;
+      return std::make_shared<const stability::ClosedHull>(mesh::read_mesh(p), name);
+    }
+    if (y.optional(n, "ship").IsDefined())
+      throw InputError(y.where(n["ship"]), "hull forms from main particulars (key 'ship' in " + ctx + ") are not built yet",
+                       "a box or a closed mesh file");
+  } catch (const std::invalid_argument& e) {
+    throw InputError(y.where(n), e.what(), "a closed hull, normals out");
+  }
+  throw InputError(y.where(n), ctx + " has no hull", "box or file");
+}
+
+stability::Tank tank_of(const YamlReader& y, const YAML::Node& n, const std::string& ctx) {
+  y.expect_map(n, ctx);
+  y.check_keys(n, ctx, {"name", "box", "density", "fill"});
+  const std::string name = y.required_string(n, "name", ctx);
+  const YAML::Node b = y.required(n, "box", ctx);
+  const std::string bctx = YamlReader::key_in("box", ctx);
+  y.check_keys(b, bctx, {"min", "max"});
+  const Eigen::Vector3d lo = y.required_vector3(b, "min", bctx), hi = y.required_vector3(b, "max", bctx);
+  if (!((hi - lo).array() > 0).all())
+    throw InputError(y.where(b), bctx + ": max is not above min in every axis", "min < max, ship axes, m");
+  const double density = y.required_double(n, "density", ctx), fill = y.required_double(n, "fill", ctx);
+  if (!(density > 0)) throw InputError(y.where(n["density"]), "key 'density' in " + ctx + " is not positive", "kg/m³ > 0");
+  if (!(fill >= 0 && fill <= 1))
+    throw InputError(y.where(n["fill"]), fmt::format("key 'fill' in {} is {}", ctx, fill), "a fraction 0-1 of the tank's volume");
+  mesh::Mesh m = stability::make_closed_box(hi.x() - lo.x(), hi.y() - lo.y(), hi.z() - lo.z(), 2, 2, 2);
+  std::vector<mesh::Vec3> v = m.vertices();
+  const Eigen::Vector3d shift(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), lo.z());
+  for (auto& p : v) p += shift;
+  return stability::Tank{name, stability::ClosedHull(mesh::Mesh(v, m.faces()), name), density, fill};
+}
+
+}  // namespace
+
+StabilityCase parse_stability_case(const std::string& text, const std::string& file) {
+  const YamlReader y(text, file);
+  StabilityCase c;
+  c.file = file;
+  y.check_keys(y.root(), "the case", {"environment", "ships", "gz", "transfer"});
+  if (const YAML::Node e = y.optional(y.root(), "environment"); e.IsDefined()) {
+    y.check_keys(e, "environment", {"rho", "g"});
+    c.rho = y.optional_double(e, "rho", "environment", c.rho);
+    c.g = y.optional_double(e, "g", "environment", c.g);
+    if (!(c.rho > 0) || !(c.g > 0)) throw InputError(y.where(e), "environment rho and g must be positive", "kg/m³, m/s²");
+  }
+  const YAML::Node ships = y.required(y.root(), "ships", "the case");
+  y.expect_sequence(ships, "ships");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < ships.size(); ++i) {
+    const YAML::Node s = ships[i];
+    const std::string ctx = item("ships", i);
+    y.expect_map(s, ctx);
+    y.check_keys(s, ctx, {"name", "hull", "lightship", "tanks", "items"});
+    StabilityShip ship;
+    ship.name = y.required_string(s, "name", ctx);
+    if (!names.insert(ship.name).second)
+      throw InputError(y.where(s["name"]), "ship name '" + ship.name + "' is taken", "unique names");
+    ship.hull = hull_of(y, y.required(s, "hull", ctx), YamlReader::key_in("hull", ctx), ship.name);
+    const YAML::Node l = y.required(s, "lightship", ctx);
+    const std::string lctx = YamlReader::key_in("lightship", ctx);
+    y.check_keys(l, lctx, {"mass", "center_of_gravity"});
+    ship.condition.lightship_mass = y.required_double(l, "mass", lctx);
+    if (!(ship.condition.lightship_mass > 0))
+      throw InputError(y.where(l["mass"]), "key 'mass' in " + lctx + " is not positive", "kg > 0");
+    ship.condition.lightship_center = y.required_vector3(l, "center_of_gravity", lctx);
+    if (const YAML::Node t = y.optional(s, "tanks"); t.IsDefined() && !t.IsNull()) {
+      y.expect_sequence(t, YamlReader::key_in("tanks", ctx));
+      for (std::size_t k = 0; k < t.size(); ++k) ship.condition.tanks.push_back(tank_of(y, t[k], item(ctx + ".tanks", k)));
+    }
+    if (const YAML::Node it = y.optional(s, "items"); it.IsDefined() && !it.IsNull()) {
+      y.expect_sequence(it, YamlReader::key_in("items", ctx));
+      for (std::size_t k = 0; k < it.size(); ++k) {
+        const std::string ictx = item(ctx + ".items", k);
+        y.check_keys(it[k], ictx, {"name", "mass", "position"});
+        stability::Item x{y.required_string(it[k], "name", ictx), y.required_double(it[k], "mass", ictx),
+                          y.required_vector3(it[k], "position", ictx)};
+        ship.condition.items.push_back(x);
+      }
+    }
+    // Tanks inside the hull, the ship afloat: refused here with the key.
+    for (std::size_t k = 0; k < ship.condition.tanks.size(); ++k) {
+      const auto& t = ship.condition.tanks[k];
+      if ((t.shape.lo().array() < ship.hull->lo().array() - 1e-9).any() ||
+          (t.shape.hi().array() > ship.hull->hi().array() + 1e-9).any())
+        throw InputError(y.where(s["tanks"][k]), "tank '" + t.name + "' of " + ctx + " reaches outside the hull",
+                         "a tank inside the hull's bounds");
+    }
+    if (ship.condition.mass() / c.rho >= ship.hull->volume())
+      throw InputError(y.where(s), fmt::format("the loading condition of {} ({:.6g} t) sinks the ship (it displaces at most "
+                                               "{:.6g} t)",
+                                               ctx, ship.condition.mass() / 1000, ship.hull->volume() * c.rho / 1000),
+                       "a displacement below the hull's volume");
+    c.ships.push_back(std::move(ship));
+  }
+  // GZ range.
+  double start = 0, stop = 60, step = 1;
+  if (const YAML::Node g = y.optional(y.root(), "gz"); g.IsDefined()) {
+    y.check_keys(g, "gz", {"heel_deg", "free_trim"});
+    if (const YAML::Node h = y.optional(g, "heel_deg"); h.IsDefined()) {
+      y.check_keys(h, "gz.heel_deg", {"start", "stop", "step"});
+      start = y.optional_double(h, "start", "gz.heel_deg", 0);
+      stop = y.optional_double(h, "stop", "gz.heel_deg", 60);
+      step = y.optional_double(h, "step", "gz.heel_deg", 1);
+      if (start != 0 || !(stop >= 40 && stop <= 180) || !(step > 0 && step <= 5))
+        throw InputError(y.where(h), fmt::format("gz.heel_deg start {} stop {} step {}", start, stop, step),
+                         "start 0, stop 40-180 (the criteria need 40°), step ≤ 5°");
+    }
+    if (y.optional(g, "free_trim").IsDefined()) c.free_trim = y.to_bool(g["free_trim"], "key 'free_trim' in gz");
+    if (!c.free_trim) throw InputError(y.where(g["free_trim"]), "fixed trim is not built yet", "free_trim: true");
+  }
+  for (int k = 0;; ++k) {
+    const double d = start + k * step;
+    if (d > stop + 1e-9) break;
+    c.heels.push_back(d * M_PI / 180);
+  }
+  // Transfer.
+  if (const YAML::Node t = y.optional(y.root(), "transfer"); t.IsDefined()) {
+    const std::string ctx = "transfer";
+    y.check_keys(t, ctx, {"from", "to", "rate_m3_per_h", "density", "duration_h", "step_h", "from_tanks", "to_tanks", "max_fill"});
+    StabilityTransferCase tc;
+    const auto ship_index = [&](const char* key) {
+      const std::string n = y.required_string(t, key, ctx);
+      for (std::size_t i = 0; i < c.ships.size(); ++i)
+        if (c.ships[i].name == n) return static_cast<int>(i);
+      throw InputError(y.where(t[key]), "unknown ship '" + n + "' in transfer." + key, "one of the ships' names");
+    };
+    tc.from = ship_index("from");
+    tc.to = ship_index("to");
+    if (tc.from == tc.to) throw InputError(y.where(t["to"]), "transfer from a ship to itself", "two different ships");
+    auto& s = tc.schedule;
+    s.rate = y.required_double(t, "rate_m3_per_h", ctx);
+    s.density = y.required_double(t, "density", ctx);
+    s.duration = y.required_double(t, "duration_h", ctx);
+    s.time_step = y.optional_double(t, "step_h", ctx, 0.25);
+    s.max_fill = y.optional_double(t, "max_fill", ctx, 0.98);
+    if (!(s.rate > 0) || !(s.density > 0) || !(s.duration >= 0) || !(s.time_step > 0) || !(s.max_fill > 0 && s.max_fill <= 1))
+      throw InputError(y.where(t), "transfer rate, density, duration_h, step_h or max_fill out of range",
+                       "positive values, max_fill in (0, 1]");
+    const auto tanks = [&](const char* key, int ship) {
+      std::vector<int> out;
+      const YAML::Node list = y.required(t, key, ctx);
+      y.expect_sequence(list, YamlReader::key_in(key, ctx));
+      for (const auto& e : list) {
+        const std::string n = y.to_string(e, YamlReader::key_in(key, ctx));
+        int found = -1;
+        const auto& ts = c.ships[static_cast<std::size_t>(ship)].condition.tanks;
+        for (std::size_t i = 0; i < ts.size(); ++i)
+          if (ts[i].name == n) found = static_cast<int>(i);
+        if (found < 0) throw InputError(y.where(e), "ship '" + c.ships[static_cast<std::size_t>(ship)].name + "' has no tank '" + n + "'", "one of its tanks");
+        if (std::abs(ts[static_cast<std::size_t>(found)].density - s.density) > 1e-9 * s.density)
+          throw InputError(y.where(e), "tank '" + n + "' holds a liquid of another density than the cargo", "the cargo's density");
+        out.push_back(found);
+      }
+      return out;
+    };
+    s.donor_tanks = tanks("from_tanks", tc.from);
+    s.receiver_tanks = tanks("to_tanks", tc.to);
+    c.transfer = tc;
+  }
+  return c;
+}
+
+StabilityCase read_stability_case(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "cannot read the stability case", "a readable YAML file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_stability_case(text.str(), path);
+}
+
+}  // namespace abreast::io
