@@ -14,6 +14,7 @@
 #include "mesh/clip.hpp"
 #include "mesh/generators.hpp"
 #include "mesh/mesh_io.hpp"
+#include "mesh/ship_hull.hpp"
 
 namespace abreast::cli {
 namespace {
@@ -97,6 +98,32 @@ void setup_mesh(CLI::App& app) {
                       return mesh::make_wigley(args->length, args->beam, args->draft, args->panel_size);
                     }),
                     *args);
+  });
+
+  auto ship = std::make_shared<mesh::ShipForm>();
+  auto ship_origin = std::make_shared<std::string>("keel");
+  auto* shp = mesh_cmd->add_subcommand("ship", "Closed ship hull from main particulars (docs/stability.md)");
+  shp->add_option("--length", ship->length, "Length, m")->required()->check(positive_finite());
+  shp->add_option("--beam", ship->beam, "Beam, m")->required()->check(positive_finite());
+  shp->add_option("--depth", ship->depth, "Depth to the deck, m")->required()->check(positive_finite());
+  shp->add_option("--draft", ship->draft, "Design draft (where CB applies), m")->required()->check(positive_finite());
+  shp->add_option("--block-coefficient", ship->block_coefficient, "CB at the draft")->required()->check(positive_finite());
+  shp->add_option("--bilge-radius", ship->bilge_radius, "Bilge radius, m (default 0)");
+  shp->add_option("--parallel-midbody", ship->parallel_midbody, "Fraction of L (default 0.5)");
+  shp->add_option("--entrance", ship->entrance, "Share of the rest of L forward of the midbody (default 0.5)");
+  shp->add_option("--transom", ship->transom, "Stern half-breadth / half-beam (default 0)");
+  shp->add_option("--origin", *ship_origin, "keel (default: ship axes) or waterline (z = 0 at the draft, for clip)");
+  shp->add_option("-o,--output", args->output, "Output mesh: .gdf .dat .stl .msh .vtk")->required();
+  shp->callback([ship, ship_origin, args] {
+    if (*ship_origin != "keel" && *ship_origin != "waterline")
+      throw InputError("--origin", "'" + *ship_origin + "'", "keel or waterline");
+    mesh::Mesh m = generate("ship", [&] { return mesh::make_ship_hull(*ship); });
+    if (*ship_origin == "waterline") {
+      std::vector<mesh::Vec3> v = m.vertices();
+      for (auto& p : v) p.z() -= ship->draft;
+      m = mesh::Mesh(std::move(v), m.faces(), {}, m.name());
+    }
+    write_generated(m, *args);
   });
 
   auto* info = mesh_cmd->add_subcommand("info", "Panels, area, volume, waterline, symmetry and quality warnings");

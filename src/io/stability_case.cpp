@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "io/yaml_util.hpp"
 #include "mesh/mesh_io.hpp"
+#include "mesh/ship_hull.hpp"
 
 namespace abreast::io {
 namespace {
@@ -38,9 +39,26 @@ std::shared_ptr<const stability::ClosedHull> hull_of(const YamlReader& y, const 
       if (p.is_relative()) p = std::filesystem::path(y.file()).parent_path() / p;
       return std::make_shared<const stability::ClosedHull>(mesh::read_mesh(p), name);
     }
-    if (y.optional(n, "ship").IsDefined())
-      throw InputError(y.where(n["ship"]), "hull forms from main particulars (key 'ship' in " + ctx + ") are not built yet",
-                       "a box or a closed mesh file");
+    if (const YAML::Node sh = y.optional(n, "ship"); sh.IsDefined()) {
+      const std::string sctx = ctx + ".ship";
+      y.check_keys(sh, sctx, {"length", "beam", "depth", "draft", "block_coefficient", "bilge_radius", "parallel_midbody",
+                              "entrance", "transom"});
+      mesh::ShipForm f;
+      f.length = y.required_double(sh, "length", sctx);
+      f.beam = y.required_double(sh, "beam", sctx);
+      f.depth = y.required_double(sh, "depth", sctx);
+      f.draft = y.required_double(sh, "draft", sctx);
+      f.block_coefficient = y.required_double(sh, "block_coefficient", sctx);
+      f.bilge_radius = y.optional_double(sh, "bilge_radius", sctx, 0.0);
+      f.parallel_midbody = y.optional_double(sh, "parallel_midbody", sctx, f.parallel_midbody);
+      f.entrance = y.optional_double(sh, "entrance", sctx, f.entrance);
+      f.transom = y.optional_double(sh, "transom", sctx, f.transom);
+      try {
+        return std::make_shared<const stability::ClosedHull>(mesh::make_ship_hull(f), name);
+      } catch (const std::invalid_argument& e) {
+        throw InputError(y.where(sh), e.what(), "main particulars a hull can have");
+      }
+    }
   } catch (const std::invalid_argument& e) {
     throw InputError(y.where(n), e.what(), "a closed hull, normals out");
   }
