@@ -38,11 +38,23 @@ void Progress::update(int done, int total, const std::string& detail) {
     if (!detail.empty()) std::fprintf(stderr, "%s: %s\n", label_.c_str(), detail.c_str());
     start_ = std::chrono::steady_clock::now();
     last_decile_ = 0;
+    base_done_ = 0;
+    just_started_ = true;
     return;
   }
-  const double t = elapsed_seconds();
   const double frac = static_cast<double>(done) / total;
-  const double eta = t * (1 - frac) / frac;
+  if (just_started_ && detail.rfind("resumed", 0) == 0) {
+    // A resumed run: the items up to `done` were done before the clock started.
+    std::fprintf(stderr, "%s: %s (%d/%d)\n", label_.c_str(), detail.c_str(), done, total);
+    base_done_ = done;
+    last_decile_ = static_cast<int>(frac * 10);
+    just_started_ = false;
+    start_ = std::chrono::steady_clock::now();
+    return;
+  }
+  just_started_ = false;
+  const double t = elapsed_seconds();
+  const double eta = done > base_done_ ? t * (total - done) / (done - base_done_) : -1.0;
   if (terminal_) {
     // At most 10 redraws a second (a simulation may report 1000 batches in 50 ms); the last always.
     const auto now = std::chrono::steady_clock::now();

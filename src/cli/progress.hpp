@@ -16,7 +16,10 @@ class Progress {
   /// `label` starts every line ("solve", "simulate").
   Progress(std::string label, bool quiet);
   /// The study::ProgressCallback: done = 0 prints "label: detail" (what is being run) and
-  /// starts the clock; then done = 1 ... total redraw the bar or print the 10 % lines.
+  /// starts the clock; then done = 1 ... total redraw the bar or print the 10 % lines. A
+  /// first call after done = 0 whose detail starts with "resumed" (a resumed simulation)
+  /// prints it and counts the items it reports as done before the clock: the ETA is the
+  /// rate of this session.
   void update(int done, int total, const std::string& detail = {});
   /// A callback forwarding to update(); valid while this object lives.
   study::ProgressCallback callback();
@@ -29,6 +32,8 @@ class Progress {
   std::string label_;
   bool quiet_, terminal_;
   int last_decile_ = -1;
+  int base_done_ = 0;         // items done before the clock started (a resumed run)
+  bool just_started_ = false;  // no item reported since done = 0
   bool drawn_ = false;
   std::chrono::steady_clock::time_point created_, start_;  // construction; done = 0 (for the ETA)
   std::chrono::steady_clock::time_point last_draw_{};      // the bar's last redraw

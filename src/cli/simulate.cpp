@@ -1,6 +1,10 @@
-// `abreast simulate SCENARIO.yaml [-o RUN.nc] [--quiet] [--json]` (docs/design/INTERFACES.md,
-// "Multibody simulation"): runs the study (study/simulation_study.hpp: the SPOOK time
-// stepper on the scenario) and writes the time histories and the run summary to NetCDF.
+// `abreast simulate SCENARIO.yaml [-o RUN.nc] [--checkpoint RUN.ckpt.nc [--checkpoint-every S]
+// [--resume]] [--quiet] [--json]` (docs/design/INTERFACES.md, "Multibody simulation"): runs
+// the study (study/simulation_study.hpp: the SPOOK time stepper on the scenario) and writes
+// the time histories and the run summary to NetCDF. --checkpoint saves the run every
+// --checkpoint-every simulated seconds (default 60) to a file written atomically; --resume
+// continues from it (the same scenario only) and writes the whole output, bit for bit that
+// of an unbroken run.
 // Progress on stderr (cli/progress.hpp): a bar with ETA on a terminal, a line every 10 %
 // otherwise, nothing with --quiet. --json prints the summary as one JSON object on stdout.
 #include <filesystem>
@@ -10,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
+#include "cli/options.hpp"
 #include "cli/progress.hpp"
 #include "io/scenario_yaml.hpp"
 #include "io/simulation_output.hpp"
@@ -19,8 +24,9 @@ namespace abreast::cli {
 namespace {
 
 struct Args {
-  std::string scenario, output;
-  bool quiet = false, json = false;
+  std::string scenario, output, checkpoint;
+  double checkpoint_every = 60.0;
+  bool resume = false, quiet = false, json = false;
 };
 
 void run(const Args& a) {
@@ -28,7 +34,11 @@ void run(const Args& a) {
   const std::filesystem::path out =
       a.output.empty() ? std::filesystem::path(a.scenario).filename().replace_extension(".nc") : std::filesystem::path(a.output);
   Progress progress("simulate", a.quiet);
-  const study::SimulationResult r = study::run_simulation(sc, {}, progress.callback());
+  study::SimulationOptions options;
+  options.checkpoint_path = a.checkpoint;
+  if (!a.checkpoint.empty()) options.checkpoint_every = a.checkpoint_every;
+  if (a.resume) options.resume_from = a.checkpoint;
+  const study::SimulationResult r = study::run_simulation(sc, options, progress.callback());
   progress.finish();
   if (!a.quiet)
     for (const auto& w : r.summary.warnings) std::cerr << "abreast: warning: " << w << "\n";
@@ -49,6 +59,12 @@ const CommandRegistration kSimulate(400, [](CLI::App& app) {
   auto* cmd = app.add_subcommand("simulate", "Multibody time simulation of a YAML scenario (SPOOK stepper)");
   cmd->add_option("scenario", a->scenario, "Scenario file (docs/design/INTERFACES.md, 'Multibody simulation')")->required();
   cmd->add_option("-o,--output", a->output, "NetCDF output (default: the scenario's name with .nc)");
+  auto* ckpt = cmd->add_option("--checkpoint", a->checkpoint,
+                               "Checkpoint file, rewritten atomically every --checkpoint-every simulated seconds");
+  cmd->add_option("--checkpoint-every", a->checkpoint_every, "Simulated seconds between checkpoints (default 60)")
+      ->check(positive_finite())
+      ->needs(ckpt);
+  cmd->add_flag("--resume", a->resume, "Continue from the --checkpoint file (written for the same scenario)")->needs(ckpt);
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("--json", a->json, "Print the run summary (docs/interfaces.md) as one JSON object on stdout");
   cmd->callback([a] { run(*a); });

@@ -84,4 +84,78 @@ void NetcdfFile::close() {
   check(status, "closing");
 }
 
+NetcdfReader::NetcdfReader(const std::filesystem::path& path) : path_(path.string()) {
+  check(nc_open(path_.c_str(), NC_NOWRITE, &id_), "cannot open");
+}
+
+NetcdfReader::~NetcdfReader() {
+  if (id_ >= 0) nc_close(id_);
+}
+
+void NetcdfReader::check(int status, const std::string& what) const {
+  if (status != NC_NOERR) throw std::runtime_error(path_ + ": " + what + ": " + nc_strerror(status));
+}
+
+bool NetcdfReader::has_variable(const std::string& name) const {
+  int v = -1;
+  return nc_inq_varid(id_, name.c_str(), &v) == NC_NOERR;
+}
+
+bool NetcdfReader::has_attribute(const std::string& name) const {
+  std::size_t len = 0;
+  return nc_inq_attlen(id_, NC_GLOBAL, name.c_str(), &len) == NC_NOERR;
+}
+
+int NetcdfReader::variable(const std::string& name) const {
+  int v = -1;
+  check(nc_inq_varid(id_, name.c_str(), &v), "variable '" + name + "'");
+  return v;
+}
+
+std::size_t NetcdfReader::length(int var) const {
+  int ndims = 0;
+  check(nc_inq_varndims(id_, var, &ndims), "variable dimensions");
+  std::vector<int> dims(static_cast<std::size_t>(ndims));
+  check(nc_inq_vardimid(id_, var, dims.data()), "variable dimensions");
+  std::size_t n = 1;
+  for (int d : dims) {
+    std::size_t len = 0;
+    check(nc_inq_dimlen(id_, d, &len), "dimension length");
+    n *= len;
+  }
+  return n;
+}
+
+std::vector<double> NetcdfReader::doubles(const std::string& name) const {
+  const int v = variable(name);
+  std::vector<double> out(length(v));
+  if (!out.empty()) check(nc_get_var_double(id_, v, out.data()), "reading '" + name + "'");
+  return out;
+}
+
+std::vector<std::string> NetcdfReader::strings(const std::string& name) const {
+  const int v = variable(name);
+  std::vector<char*> raw(length(v), nullptr);
+  if (raw.empty()) return {};
+  check(nc_get_var_string(id_, v, raw.data()), "reading strings '" + name + "'");
+  std::vector<std::string> out;
+  for (char* c : raw) out.emplace_back(c ? c : "");
+  nc_free_string(raw.size(), raw.data());
+  return out;
+}
+
+std::string NetcdfReader::text_attribute(const std::string& name) const {
+  std::size_t len = 0;
+  check(nc_inq_attlen(id_, NC_GLOBAL, name.c_str(), &len), "attribute '" + name + "'");
+  std::string s(len, '\0');
+  if (len > 0) check(nc_get_att_text(id_, NC_GLOBAL, name.c_str(), s.data()), "attribute '" + name + "'");
+  return s;
+}
+
+double NetcdfReader::double_attribute(const std::string& name) const {
+  double x = 0.0;
+  check(nc_get_att_double(id_, NC_GLOBAL, name.c_str(), &x), "attribute '" + name + "'");
+  return x;
+}
+
 }  // namespace abreast::io

@@ -3,6 +3,7 @@
 // renames it over the destination only when complete (core/atomic_file.hpp), so a failed
 // run leaves no partial file. Errors throw std::runtime_error carrying nc_strerror's text.
 // Generic: used by the simulation output and the frequency-domain results writer.
+// NetcdfReader reads whole variables and attributes back (the simulation checkpoint).
 #pragma once
 
 #include <cstddef>
@@ -50,6 +51,33 @@ class NetcdfFile {
 
  private:
   int define(const std::string& name, int type, const std::vector<int>& dims);
+  void check(int status, const std::string& what) const;
+  int id_ = -1;
+  std::string path_;
+};
+
+/// Read-only access to a NetCDF file: whole variables and attributes by name. Errors throw
+/// std::runtime_error naming the file and what was missing (with nc_strerror's text).
+class NetcdfReader {
+ public:
+  explicit NetcdfReader(const std::filesystem::path& path);
+  ~NetcdfReader();
+  NetcdfReader(const NetcdfReader&) = delete;
+  NetcdfReader& operator=(const NetcdfReader&) = delete;
+
+  bool has_variable(const std::string& name) const;
+  bool has_attribute(const std::string& name) const;  ///< global attribute
+  /// The whole variable as doubles (row-major, the last dimension fastest).
+  std::vector<double> doubles(const std::string& name) const;
+  /// A NetCDF-4 string variable.
+  std::vector<std::string> strings(const std::string& name) const;
+  /// Global attributes.
+  std::string text_attribute(const std::string& name) const;
+  double double_attribute(const std::string& name) const;
+
+ private:
+  int variable(const std::string& name) const;
+  std::size_t length(int var) const;
   void check(int status, const std::string& what) const;
   int id_ = -1;
   std::string path_;

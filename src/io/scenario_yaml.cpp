@@ -270,6 +270,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   const YamlReader y(text, file);
   Scenario s;
   s.file = file;
+  s.text = text;
   y.check_keys(y.root(), "the scenario", {"simulation", "bodies", "joints", "forces", "mass_blocks", "environment",
                                           "hydrodynamics", "waves", "output_points"});
   Parser p{y, s.model};

@@ -39,6 +39,7 @@ struct Scenario {
   double duration = 0.0;     ///< s
   double output_step = 0.0;  ///< s, a multiple of the time step
   std::string file;          ///< where it came from
+  std::string text;          ///< the text it was parsed from (a checkpoint is resumed only by the same text)
   /// Present when the scenario has `hydrodynamics` (floating bodies).
   std::shared_ptr<const FloatingScenario> floating;
 };

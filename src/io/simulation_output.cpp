@@ -93,6 +93,36 @@ void SimulationRecord::append(const mbd::Simulator& sim) {
   }
 }
 
+const std::vector<RecordSeries>& record_series() {
+  using R = SimulationRecord;
+  static const std::vector<RecordSeries> series = {
+      {"time", &R::time},
+      {"position", &R::position},
+      {"velocity", &R::velocity},
+      {"angular_velocity", &R::angular_velocity},
+      {"orientation", &R::orientation},
+      {"joint_force", &R::joint_force},
+      {"joint_torque", &R::joint_torque},
+      {"kinetic_energy", &R::kinetic_energy},
+      {"potential_energy", &R::potential_energy},
+      {"constraint_violation", &R::constraint_violation},
+      {"element_force", &R::element_force},
+      {"element_energy", &R::element_energy},
+      {"element_power_conservative", &R::element_power_conservative},
+      {"element_power_non_conservative", &R::element_power_non_conservative},
+      {"power_conservative", &R::power_conservative},
+      {"power_non_conservative", &R::power_non_conservative},
+      {"motion", &R::motion},
+      {"excitation_force", &R::excitation_force},
+      {"radiation_force", &R::radiation_force},
+      {"hydrostatic_force", &R::hydrostatic_force},
+      {"drift_force", &R::drift_force},
+      {"viscous_force", &R::viscous_force},
+      {"wave_elevation", &R::wave_elevation},
+  };
+  return series;
+}
+
 void write_simulation(const std::filesystem::path& path, const SimulationRecord& r, const OutputAttributes& attr) {
   NetcdfFile::write(path, [&](NetcdfFile& nc) {
     const int t = nc.define_dimension("time", r.time.size());

@@ -62,6 +62,14 @@ struct SimulationRecord {
   Eigen::VectorXd scratch_;
 };
 
+/// A per-time series of SimulationRecord by name. record_series() lists every one (the
+/// checkpoint stores and restores them all: a series added to the record goes there too).
+struct RecordSeries {
+  const char* name;
+  std::vector<double> SimulationRecord::*values;
+};
+const std::vector<RecordSeries>& record_series();
+
 /// Global attributes of the file. The run summary (study/summary.hpp; docs/interfaces.md
 /// "Run summary") is written when `summary` is not empty: `summary` (one JSON object),
 /// `termination`, `wall_time_s`, `constraint_violation_max`, `energy_drift_max`, and the

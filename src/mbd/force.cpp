@@ -1,6 +1,7 @@
 // See force.hpp.
 #include "mbd/force.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -26,6 +27,20 @@ void Force::validate(int n_bodies) const {
       if (bodies_[k] == b && bodies_.size() == 2)
         throw std::invalid_argument(fmt::format("force '{}': body1 and body2 are the same", name_));
   }
+}
+
+void Force::take_state(std::span<const double>& in, double* p, std::size_t n) const {
+  if (in.size() < n)
+    throw std::invalid_argument(
+        fmt::format("force '{}': the saved state ends early ({} values left, {} expected)", name_, in.size(), n));
+  std::copy_n(in.begin(), n, p);
+  in = in.subspan(n);
+}
+
+double Force::take_state(std::span<const double>& in) const {
+  double x = 0.0;
+  take_state(in, &x, 1);
+  return x;
 }
 
 }  // namespace abreast::mbd

@@ -9,7 +9,11 @@
 //   [rows: evaluate_row / set_row_multiplier for elements written as compliant SPOOK rows]
 //   advance(state_{k+1}, h)     the element's own state (e.g. a convolution history)
 // An element's state lives in its data members; clone() copies it, so copying the simulator's
-// elements copies their state (restarts, ensembles).
+// elements copies their state (restarts, ensembles). For checkpoints on disk an element also
+// writes that state as plain doubles (save_state) and reads it back (load_state) into an
+// element built and set up from the same scenario at t = 0: what setup() derives from the
+// state at t = 0 (anchors in body axes, rest lengths, reference poses) is recomputed
+// identically and is not saved; what add_forces, advance and set_row_multiplier change is.
 //
 // Generalized force: body b owns the entries dof_address(b) .. +5 of f =
 // [force on the COG (global), moment about the COG (global)], N and N·m.
@@ -22,7 +26,9 @@
 // Depends on Eigen only.
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -166,6 +172,14 @@ class Force {
   /// last add_forces (or the last row solve).
   double magnitude() const { return magnitude_; }
 
+  /// The state the run changes (for checkpoints), appended to `out` as doubles. The default
+  /// saves magnitude(); an element with more state overrides both and calls the base first.
+  virtual void save_state(std::vector<double>& out) const { out.push_back(magnitude_); }
+  /// Reads what save_state wrote from the front of `in` and advances `in` past it, into an
+  /// element set up from the same scenario. @throws std::invalid_argument (naming the
+  /// element) when `in` is too short or its sizes are not this element's.
+  virtual void load_state(std::span<const double>& in) { magnitude_ = take_state(in); }
+
   /// Compliant SPOOK rows this element is written as (0: it is a plain force).
   virtual int row_count() const { return 0; }
   virtual CompliantRow row(int /*i*/) const { return {}; }
@@ -177,6 +191,11 @@ class Force {
  protected:
   Force(const Force&) = default;
   Force& operator=(const Force&) = default;
+  /// save_state/load_state helpers: n doubles appended / taken from the front of `in`
+  /// (std::invalid_argument naming the element when fewer are left).
+  static void put_state(std::vector<double>& out, const double* p, std::size_t n) { out.insert(out.end(), p, p + n); }
+  double take_state(std::span<const double>& in) const;
+  void take_state(std::span<const double>& in, double* p, std::size_t n) const;
   double magnitude_ = 0.0;
 
  private:

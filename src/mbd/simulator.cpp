@@ -10,8 +10,10 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 #include <Eigen/OrderingMethods>
+#include <fmt/format.h>
 
 namespace abreast::mbd {
 
@@ -129,6 +131,117 @@ void Simulator::set_data(const SimulationData& d) {
     rows_[r].kin = d.row_kin[r];
   }
   std::copy(d.step_poses.begin(), d.step_poses.end(), pose_k_.begin());
+}
+
+namespace {
+// Tag of the flat form (save_data): "abrs" and a format number, so that another vector is
+// not read as one.
+constexpr double kDataTag = 0x61627273 + 1e-3 * 1;
+
+void put3(std::vector<double>& out, const Vec3& v) { out.insert(out.end(), {v.x(), v.y(), v.z()}); }
+
+// The flat vector being read: values from the front, with the reason when it ends early.
+struct FlatReader {
+  std::span<const double> in;
+  double next(const char* what) {
+    if (in.empty()) throw std::invalid_argument(std::string("load_data: the saved data ends early (at ") + what + ")");
+    const double x = in.front();
+    in = in.subspan(1);
+    return x;
+  }
+  Vec3 vec3(const char* what) {
+    const double x = next(what), y = next(what), z = next(what);
+    return {x, y, z};
+  }
+  void vec(const char* what, double* p, int n) {
+    for (int i = 0; i < n; ++i) p[i] = next(what);
+  }
+  std::size_t count(const char* what, std::size_t expected) {
+    const double n = next(what);
+    if (n != static_cast<double>(expected))
+      throw std::invalid_argument(fmt::format("load_data: the saved data has {} {}, this model {}", n, what, expected));
+    return expected;
+  }
+};
+}  // namespace
+
+std::vector<double> save_data(const SimulationData& d) {
+  std::vector<double> out;
+  out.insert(out.end(), {kDataTag, d.time, static_cast<double>(d.steps), static_cast<double>(d.bodies.size()),
+                         static_cast<double>(d.row_gdot.size()), static_cast<double>(d.elements.size())});
+  for (std::size_t b = 0; b < d.bodies.size(); ++b) {
+    const BodyState& s = d.bodies[b];
+    put3(out, s.position);
+    out.insert(out.end(), {s.orientation.w(), s.orientation.x(), s.orientation.y(), s.orientation.z()});
+    put3(out, s.velocity);
+    put3(out, s.angular_velocity);
+    put3(out, d.angular_momentum[b]);
+  }
+  for (std::size_t r = 0; r < d.row_gdot.size(); ++r) {
+    out.insert(out.end(), {d.row_gdot[r], d.row_lambda[r], d.row_kin[r].g});
+    out.insert(out.end(), d.row_kin[r].j1.data(), d.row_kin[r].j1.data() + 6);
+    out.insert(out.end(), d.row_kin[r].j2.data(), d.row_kin[r].j2.data() + 6);
+  }
+  for (const Pose& p : d.step_poses) {
+    put3(out, p.c);
+    out.insert(out.end(), p.R.data(), p.R.data() + 9);
+  }
+  std::vector<double> state;
+  for (std::size_t e = 0; e < d.elements.size(); ++e) {
+    state.clear();
+    d.elements[e]->save_state(state);
+    out.push_back(static_cast<double>(state.size()));
+    out.insert(out.end(), state.begin(), state.end());
+  }
+  return out;
+}
+
+void load_data(std::span<const double> flat, SimulationData& d) {
+  FlatReader r{flat};
+  if (r.next("the tag") != kDataTag) throw std::invalid_argument("load_data: not simulator data (saved by save_data)");
+  d.time = r.next("time");
+  const double steps = r.next("steps");
+  if (!(steps >= 0) || steps != std::floor(steps)) throw std::invalid_argument("load_data: steps is not a count");
+  d.steps = static_cast<long>(steps);
+  const std::size_t nb = r.count("bodies", d.bodies.size());
+  const std::size_t nr = r.count("constraint rows", d.row_gdot.size());
+  const std::size_t ne = r.count("force elements", d.elements.size());
+  for (std::size_t b = 0; b < nb; ++b) {
+    BodyState& s = d.bodies[b];
+    s.position = r.vec3("a body state");
+    const double w = r.next("a body state"), x = r.next("a body state"), y = r.next("a body state"),
+                 z = r.next("a body state");
+    s.orientation = Quat(w, x, y, z);
+    s.velocity = r.vec3("a body state");
+    s.angular_velocity = r.vec3("a body state");
+    d.angular_momentum[b] = r.vec3("a body state");
+  }
+  for (std::size_t k = 0; k < nr; ++k) {
+    d.row_gdot[k] = r.next("a row");
+    d.row_lambda[k] = r.next("a row");
+    d.row_kin[k].g = r.next("a row");
+    r.vec("a row", d.row_kin[k].j1.data(), 6);
+    r.vec("a row", d.row_kin[k].j2.data(), 6);
+  }
+  for (Pose& p : d.step_poses) {
+    p.c = r.vec3("a step pose");
+    r.vec("a step pose", p.R.data(), 9);
+  }
+  for (std::size_t e = 0; e < ne; ++e) {
+    Force& el = *d.elements[e];
+    const double n = r.next("an element's state length");
+    if (!(n >= 0) || n != std::floor(n) || n > static_cast<double>(r.in.size()))
+      throw std::invalid_argument(fmt::format("load_data: force '{}': saved state length {} (with {} values left)",
+                                              el.name(), n, r.in.size()));
+    std::span<const double> state = r.in.first(static_cast<std::size_t>(n));
+    el.load_state(state);
+    if (!state.empty())
+      throw std::invalid_argument(fmt::format("load_data: force '{}': {} saved state values left over (another element?)",
+                                              el.name(), state.size()));
+    r.in = r.in.subspan(static_cast<std::size_t>(n));
+  }
+  if (!r.in.empty())
+    throw std::invalid_argument(fmt::format("load_data: {} values after the last element", r.in.size()));
 }
 
 const Pose& Simulator::pose_of(const std::vector<Pose>& poses, int b) const {

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <vector>
 
 #include <Eigen/Sparse>
@@ -48,7 +49,8 @@ struct JointLoad {
 
 /// Everything a step changes, apart from the compiled model (as MuJoCo keeps mjData beside
 /// mjModel): body states, angular momenta, time, the force elements with their own state, and
-/// the rows' memory of the last step. Copy it to save a run; Simulator::set_data puts it back,
+/// the rows' memory of the last step. Copy it to save a run (or save_data for a file);
+/// Simulator::set_data puts it back,
 /// and the run then continues bit for bit as if it had never been interrupted (restarts,
 /// ensembles of sea-state seeds from one state).
 struct SimulationData {
@@ -62,6 +64,18 @@ struct SimulationData {
   std::vector<RowKinematics> row_kin;   ///< per row: g and Jacobian at q_k of the last step (joint loads)
   std::vector<Pose> step_poses;         ///< per body: pose at q_k of the last step (joint loads)
 };
+
+/// The data as a flat vector of doubles (checkpoints on disk; every value bit for bit): a
+/// format tag, time, steps, the body, row and element counts; per body its state (position,
+/// quaternion w x y z, velocity, angular velocity) and angular momentum; per row ġ, λ and its
+/// kinematics (g, j1, j2); per body the step pose (c, R column by column); per element the
+/// length of its state, then the state (Force::save_state).
+std::vector<double> save_data(const SimulationData& data);
+/// Reads what save_data wrote into `data`, which must be the data() of a simulator of the
+/// same model (its elements, set up at t = 0, read their own state: Force::load_state);
+/// then Simulator::set_data(data) continues the run. @throws std::invalid_argument when the
+/// tag, the counts or an element's state length are not this model's.
+void load_data(std::span<const double> flat, SimulationData& data);
 
 class Simulator {
  public:

@@ -6,12 +6,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/checkpoint.hpp"
 #include "mbd/simulator.hpp"
 
 namespace abreast::study {
@@ -39,6 +41,14 @@ bool SimulationOptions::is_valid(std::string* why) const {
   }
   if (progress_updates < 1) {
     if (why) *why = fmt::format("progress_updates = {} (expected >= 1)", progress_updates);
+    return false;
+  }
+  if (!(checkpoint_every > 0)) {
+    if (why) *why = fmt::format("checkpoint_every = {} (expected > 0 s, or inf for none but at a wall-time stop)", checkpoint_every);
+    return false;
+  }
+  if (std::isfinite(checkpoint_every) && checkpoint_path.empty()) {
+    if (why) *why = "checkpoint_every without checkpoint_path (expected a path to write the checkpoints to)";
     return false;
   }
   return true;
@@ -100,10 +110,81 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   const long every = std::max(1L, std::lround(sc.output_step / sc.options.time_step));
   m.n_steps_requested = n_steps;
   io::SimulationRecord& record = result.record;
-  append();
-  m.energy_initial = sim->kinetic_energy() + sim->potential_energy();
-  m.energy_final = m.energy_initial;
-  m.constraint_violation_max = sim->constraint_violation();
+  const std::size_t setup_warnings = s.warnings.size();
+  double step_time_sum = 0;
+
+  // Checkpoints: the simulator's data, the record so far and the statistics below.
+  const bool checkpointing = !options.checkpoint_path.empty();
+  if (checkpointing) {
+    const auto dir = std::filesystem::path(options.checkpoint_path).parent_path();
+    if (!dir.empty() && !std::filesystem::is_directory(dir))
+      throw InputError(options.checkpoint_path, "directory '" + dir.string() + "' does not exist",
+                       "an existing directory for the checkpoint");
+  }
+  const long checkpoint_steps =
+      std::isfinite(options.checkpoint_every)
+          ? std::max(1L, std::lround(options.checkpoint_every / sc.options.time_step))
+          : 0;
+  const std::string inputs_digest =
+      checkpointing || !options.resume_from.empty() ? io::scenario_inputs_digest(sc) : std::string();
+  const auto write_checkpoint = [&] {
+    io::Checkpoint c;
+    c.scenario_file = sc.file;
+    c.scenario_text = sc.text;
+    c.inputs_digest = inputs_digest;
+    c.time_step = sc.options.time_step;
+    c.steps = sim->data().steps;
+    c.time = sim->time();
+    c.simulator = mbd::save_data(sim->data());
+    c.statistics = {{"energy_initial", m.energy_initial},
+                    {"energy_drift_max", m.energy_drift_max},
+                    {"constraint_violation_max", m.constraint_violation_max},
+                    {"nan_time", m.nan_time},
+                    {"step_time_sum", step_time_sum},
+                    {"step_time_max", m.step_time_max}};
+    c.warnings.assign(s.warnings.begin() + static_cast<std::ptrdiff_t>(setup_warnings), s.warnings.end());
+    io::write_checkpoint(options.checkpoint_path, c, record);
+  };
+
+  long k0 = 0;  // steps already taken (by the run a checkpoint resumes)
+  if (options.resume_from.empty()) {
+    append();
+    m.energy_initial = sim->kinetic_energy() + sim->potential_energy();
+    m.energy_final = m.energy_initial;
+    m.constraint_violation_max = sim->constraint_violation();
+  } else {
+    const io::Checkpoint c = io::read_checkpoint(options.resume_from, record);
+    io::check_checkpoint(c, sc, options.resume_from);
+    const auto bad = [&](const std::string& what) {
+      return InputError(options.resume_from, what, "a checkpoint of this scenario written by abreast simulate");
+    };
+    if (c.steps > n_steps) throw bad(fmt::format("at step {}, after the scenario's last step {}", c.steps, n_steps));
+    if (record.time.empty() || record.time.back() > c.time) throw bad("its record does not end before its time");
+    try {
+      mbd::SimulationData d = sim->data();
+      mbd::load_data(c.simulator, d);
+      sim->set_data(d);
+    } catch (const std::invalid_argument& e) {
+      throw bad(e.what());
+    }
+    if (sim->data().steps != c.steps || sim->time() != c.time) throw bad("its simulator data is of another step");
+    const auto statistic = [&](const char* name) {
+      for (const auto& [n, v] : c.statistics)
+        if (n == name) return v;
+      throw bad(fmt::format("no statistic '{}'", name));
+    };
+    m.energy_initial = statistic("energy_initial");
+    m.energy_drift_max = statistic("energy_drift_max");
+    m.constraint_violation_max = statistic("constraint_violation_max");
+    m.nan_time = statistic("nan_time");
+    step_time_sum = statistic("step_time_sum");
+    m.step_time_max = statistic("step_time_max");
+    m.energy_final = sim->kinetic_energy() + sim->potential_energy();
+    m.n_steps = c.steps;
+    m.duration = sim->time();
+    s.warnings.insert(s.warnings.end(), c.warnings.begin(), c.warnings.end());
+    k0 = c.steps;
+  }
   s.setup_time = seconds_since(t0);
 
   const int total = static_cast<int>(std::min<long>(std::max(n_steps, 1L), options.progress_updates));
@@ -111,9 +192,13 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   if (progress) {
     progress(0, total, fmt::format("{} bodies, {} joints, {} steps of {} s", m.n_bodies, m.n_joints, n_steps,
                                    sc.options.time_step));
+    const int batch = static_cast<int>(static_cast<double>(k0) * total / std::max(n_steps, 1L));
+    if (batch > 0) {
+      reported = batch;
+      progress(reported, total, fmt::format("resumed at t = {:.3f} s (step {})", sim->time(), k0));
+    }
   }
-  double step_time_sum = 0;
-  for (long k = 1; k <= n_steps; ++k) {
+  for (long k = k0 + 1; k <= n_steps; ++k) {
     const Clock::time_point ts = Clock::now();
     sim->step();
     const bool last = k == n_steps;
@@ -140,8 +225,16 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
         if (!recorded) append();
       }
     }
+    bool checkpointed = false;
+    if (checkpointing && s.termination == Termination::completed && !last && checkpoint_steps > 0 &&
+        k % checkpoint_steps == 0) {
+      write_checkpoint();
+      checkpointed = true;
+    }
     if (s.termination == Termination::completed && !last && seconds_since(t0) > options.max_wall_time_s) {
       s.termination = Termination::wall_time_limit;
+      // The checkpoint before the stop's extra record: a resumed run records as if unbroken.
+      if (checkpointing && !checkpointed) write_checkpoint();
       if (!recorded) append();
     }
     const int batch = static_cast<int>(static_cast<double>(k) * total / std::max(n_steps, 1L));
@@ -155,7 +248,10 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   m.n_records = static_cast<int>(record.time.size());
   m.step_time_mean = m.n_steps > 0 ? step_time_sum / static_cast<double>(m.n_steps) : 0.0;
   switch (s.termination) {
-    case Termination::completed: s.message = fmt::format("{} steps to t = {:.6g} s", m.n_steps, m.duration); break;
+    case Termination::completed:
+      s.message = fmt::format("{} steps to t = {:.6g} s", m.n_steps, m.duration);
+      if (k0 > 0) s.message += fmt::format(" (resumed at step {})", k0);
+      break;
     case Termination::diverged: s.message = fmt::format("diverged at t = {:.6g} s (step {} of {})", m.nan_time, m.n_steps, n_steps); break;
     case Termination::wall_time_limit:
       s.message = fmt::format("stopped at t = {:.6g} s (step {} of {}): wall time above max_wall_time_s = {} s", m.duration,

@@ -4,7 +4,12 @@
 // round(duration / time_step) steps and records the state at t = 0, every output_step and
 // at the last step (io/simulation_output.hpp). Along the way it tracks what the summary
 // reports: the largest constraint violation and the total-energy drift over every step.
-// Depends on: io (scenario, simulation record), mbd.
+// Checkpoints (io/checkpoint.hpp): with checkpoint_path it saves the simulator's data, the
+// record so far and these statistics every checkpoint_every simulated seconds (and when the
+// wall-time limit stops the run, before the extra record of that stop); resume_from
+// continues such a run from its checkpoint, refusing another scenario, and the record it
+// returns is bit for bit that of the run never stopped (tests/study/test_checkpoint.cpp).
+// Depends on: io (scenario, simulation record, checkpoint), mbd.
 #pragma once
 
 #include <limits>
@@ -27,6 +32,14 @@ struct SimulationOptions {
   /// The progress callback is called at most this many times after done = 0 (≥ 1):
   /// total = min(steps, progress_updates), one call per batch of steps.
   int progress_updates = 1000;
+  /// Where to write checkpoints (io/checkpoint.hpp); empty: none.
+  std::string checkpoint_path;
+  /// Simulated seconds between checkpoints (rounded to whole steps, at least one; > 0);
+  /// +inf: only when the wall-time limit stops the run. No checkpoint after the last step.
+  double checkpoint_every = std::numeric_limits<double>::infinity();
+  /// A checkpoint of the same scenario (text, database, abreast version) to continue from;
+  /// empty: start at t = 0. May be checkpoint_path itself.
+  std::string resume_from;
 
   /// True when the options can be used; otherwise false and, if `why` is given, the reason.
   bool is_valid(std::string* why = nullptr) const;
@@ -38,7 +51,10 @@ struct SimulationResult {
 };
 
 /// Runs scenario `s` (io::read_scenario). Throws abreast::InputError for a model the
-/// simulator rejects (naming the scenario file), std::invalid_argument for invalid options.
+/// simulator rejects (naming the scenario file), for a checkpoint that is not one of this
+/// scenario or a checkpoint directory that does not exist, std::invalid_argument for
+/// invalid options. Resumed, the progress callback gets done = 0, then at once the batches
+/// the checkpoint had done, with detail "resumed at t = … s (step …)" (study/progress.hpp).
 SimulationResult run_simulation(const io::Scenario& s, const SimulationOptions& options = {},
                                 const ProgressCallback& progress = {});
 

@@ -1,6 +1,8 @@
 // See convolution.hpp.
 #include "timedomain/convolution.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -35,6 +37,34 @@ void DirectConvolution::reset() {
   buffer_.setZero();
   history_.setZero();
   head_ = 0;
+}
+
+// Shared by the memories' load_state: n doubles from the front of `in`.
+void take_memory_state(std::span<const double>& in, double* p, std::size_t n) {
+  if (in.size() < n)
+    throw std::invalid_argument(
+        fmt::format("timedomain: the saved radiation memory ends early ({} values left, {} expected)", in.size(), n));
+  std::copy_n(in.begin(), n, p);
+  in = in.subspan(n);
+}
+
+void DirectConvolution::save_state(std::vector<double>& out) const {
+  out.push_back(static_cast<double>(head_));
+  const double* b = buffer_.data();
+  out.insert(out.end(), b, b + static_cast<std::size_t>(n_) * static_cast<std::size_t>(N_));
+  out.insert(out.end(), history_.data(), history_.data() + n_);
+}
+
+void DirectConvolution::load_state(std::span<const double>& in) {
+  double head = 0.0;
+  take_memory_state(in, &head, 1);
+  if (!(head >= 0 && head < N_) || head != std::floor(head))
+    throw std::invalid_argument(fmt::format("timedomain: saved convolution head {} outside 0 … {}", head, N_ - 1));
+  head_ = static_cast<int>(head);
+  const auto half = static_cast<std::size_t>(n_) * static_cast<std::size_t>(N_);
+  take_memory_state(in, buffer_.data(), half);
+  buffer_.rightCols(N_) = buffer_.leftCols(N_);
+  take_memory_state(in, history_.data(), static_cast<std::size_t>(n_));
 }
 
 }  // namespace abreast::timedomain

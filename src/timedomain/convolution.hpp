@@ -15,7 +15,10 @@
 // Depends on: kernels.hpp, Eigen.
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -41,12 +44,23 @@ class RadiationMemory {
   virtual void push(const Eigen::Ref<const Eigen::VectorXd>& velocity) = 0;
   /// Back to rest: no history.
   virtual void reset() = 0;
+  /// The history (for checkpoints), appended to `out` as doubles: bit for bit what push()
+  /// has built up, so that a memory built from the same kernels and given it back by
+  /// load_state continues exactly.
+  virtual void save_state(std::vector<double>& out) const = 0;
+  /// Reads what save_state wrote from the front of `in` and advances `in` past it.
+  /// @throws std::invalid_argument when `in` is too short.
+  virtual void load_state(std::span<const double>& in) = 0;
   /// μ_n for the velocity ẋ_n of the current step, into `force` (n entries; no allocation).
   void force(const Eigen::Ref<const Eigen::VectorXd>& velocity, Eigen::Ref<Eigen::VectorXd> force) const {
     force = history();
     force.noalias() += instantaneous_gain() * velocity;
   }
 };
+
+/// For the memories' load_state: n doubles from the front of `in` into p, `in` advanced
+/// past them; std::invalid_argument when fewer are left.
+void take_memory_state(std::span<const double>& in, double* p, std::size_t n);
 
 /// Direct convolution of the sampled kernels (see the file header).
 class DirectConvolution final : public RadiationMemory {
@@ -61,6 +75,10 @@ class DirectConvolution final : public RadiationMemory {
   const Eigen::VectorXd& history() const override { return history_; }
   void push(const Eigen::Ref<const Eigen::VectorXd>& velocity) override;
   void reset() override;
+  /// The window's N velocities (the buffer's first half: its second half is the same),
+  /// the head and the history force.
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
   int window_steps() const { return N_; }  ///< N: the memory in steps
 
  private:

@@ -56,7 +56,7 @@ RadiationForce::RadiationForce(std::string name, std::vector<int> bodies, std::u
 }
 
 RadiationForce::RadiationForce(const RadiationForce& o)
-    : Force(o), memory_(o.memory_->clone()), committed_(o.committed_), pending_(o.pending_), v_(o.v_), mu_(o.mu_) {}
+    : Force(o), memory_(o.memory_->clone()), committed_(o.committed_), previous_(o.previous_), pending_(o.pending_), v_(o.v_), mu_(o.mu_) {}
 
 void RadiationForce::validate(int n_bodies) const {
   validate_moving_bodies(*this, n_bodies);
@@ -362,6 +362,48 @@ double WaveDriftForce::non_conservative_power(const mbd::ForceState& s) const {
 bool WaveDriftForce::body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const {
   force(s.time(), out);
   return true;
+}
+
+// ---- checkpoints (mbd::Force::save_state / load_state) -----------------------------------------
+// What setup() derives from the state at t = 0 (sizes, h) is recomputed by an element set up
+// from the same scenario; the run's state follows.
+
+void RadiationForce::save_state(std::vector<double>& out) const {
+  Force::save_state(out);
+  memory_->save_state(out);
+  put_state(out, committed_.data(), static_cast<std::size_t>(committed_.size()));
+  put_state(out, previous_.data(), static_cast<std::size_t>(previous_.size()));
+  out.push_back(pending_ ? 1.0 : 0.0);
+}
+
+void RadiationForce::load_state(std::span<const double>& in) {
+  Force::load_state(in);
+  memory_->load_state(in);
+  take_state(in, committed_.data(), static_cast<std::size_t>(committed_.size()));
+  take_state(in, previous_.data(), static_cast<std::size_t>(previous_.size()));
+  pending_ = take_state(in) != 0.0;
+}
+
+void AntisymmetricAddedMassForce::save_state(std::vector<double>& out) const {
+  Force::save_state(out);
+  for (const auto* v : {&previous2_, &previous_, &current_}) put_state(out, v->data(), static_cast<std::size_t>(v->size()));
+}
+
+void AntisymmetricAddedMassForce::load_state(std::span<const double>& in) {
+  Force::load_state(in);
+  for (auto* v : {&previous2_, &previous_, &current_}) take_state(in, v->data(), static_cast<std::size_t>(v->size()));
+}
+
+void ViscousDampingForce::save_state(std::vector<double>& out) const {
+  Force::save_state(out);
+  for (const auto* v : {&previous_, &current_})
+    for (const mbd::Vec6& x : *v) put_state(out, x.data(), 6);
+}
+
+void ViscousDampingForce::load_state(std::span<const double>& in) {
+  Force::load_state(in);
+  for (auto* v : {&previous_, &current_})
+    for (mbd::Vec6& x : *v) take_state(in, x.data(), 6);
 }
 
 }  // namespace abreast::timedomain

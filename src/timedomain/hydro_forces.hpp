@@ -13,6 +13,7 @@
 
 #include <complex>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,6 +42,9 @@ class RadiationForce final : public mbd::Force {
   double non_conservative_power(const mbd::ForceState& s) const override;
   void advance(const mbd::ForceState& s, double h) override;
   bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// magnitude, the memory's history, ẋ(t_k) kept for advance, v_{k−1}, the pending flag.
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
   const RadiationMemory& memory() const { return *memory_; }
 
  private:
@@ -68,6 +72,9 @@ class AntisymmetricAddedMassForce final : public mbd::Force {
   double non_conservative_power(const mbd::ForceState& s) const override;
   void advance(const mbd::ForceState& s, double h) override;
   bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// magnitude, v_{k−2}, v_{k−1}, v_k.
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
 
  private:
   Eigen::MatrixXd Aa_;
@@ -132,6 +139,9 @@ class ViscousDampingForce final : public mbd::Force {
   double non_conservative_power(const mbd::ForceState& s) const override;
   void advance(const mbd::ForceState& s, double h) override;
   bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// magnitude, v_{k−1} and v_k per body.
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
 
  private:
   mbd::Vec6 force_on(const mbd::ForceState& s, std::size_t i) const;

@@ -372,4 +372,19 @@ void StateSpaceMemory::reset() {
   history_.setZero();
 }
 
+void StateSpaceMemory::save_state(std::vector<double>& out) const {
+  for (const auto& q : modes_) out.insert(out.end(), {q.za, q.zb});
+  out.insert(out.end(), last_.data(), last_.data() + n_);
+  out.insert(out.end(), history_.data(), history_.data() + n_);
+}
+
+void StateSpaceMemory::load_state(std::span<const double>& in) {
+  for (auto& q : modes_) {
+    take_memory_state(in, &q.za, 1);
+    take_memory_state(in, &q.zb, 1);
+  }
+  take_memory_state(in, last_.data(), static_cast<std::size_t>(n_));
+  take_memory_state(in, history_.data(), static_cast<std::size_t>(n_));
+}
+
 }  // namespace abreast::timedomain

@@ -110,6 +110,9 @@ class StateSpaceMemory final : public RadiationMemory {
   const Eigen::VectorXd& history() const override { return history_; }
   void push(const Eigen::Ref<const Eigen::VectorXd>& velocity) override;
   void reset() override;
+  /// Per mode its two states, then the last committed velocity and the history force.
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
   int states() const { return 2 * static_cast<int>(modes_.size()); }  ///< stored states (a real mode uses 1 of its 2)
 
  private:
