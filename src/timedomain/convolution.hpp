@@ -8,7 +8,8 @@
 // The history is a circular buffer of the last N velocities stored twice (positions p and
 // p + N), so the window is always one contiguous block and the history force one
 // matrix-vector product with [dt K_1 … dt K_{N−1}, ½dt K_N] (n × nN); all of it is
-// allocated at set-up, nothing per step. Trapezoid error O(dt²). Measured
+// allocated at set-up, nothing per step; save_state/load_state carry the history to a
+// checkpoint and back, bit for bit. Trapezoid error O(dt²). Measured
 // (tests/timedomain/test_memory.cpp, analytic kernel, dt = 0.05 s, T = 60 s): the steady
 // force of a harmonic velocity within 0.18 % of Re{[B − iω(A − A∞)] V e^{−iωt}} at six ω;
 // 24 µs per 12 × 12 step with a 60 s window (docs/performance.md).

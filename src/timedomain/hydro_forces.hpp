@@ -8,6 +8,9 @@
 // O(ωh) near resonances (measured: 1.7 % at ωh = 0.03 on a barge's pitch resonance). The
 // velocity-dependent elements here use v(t_k) ≈ (3 v_k − v_{k−1})/2 instead (second order:
 // 0.1 % there; tests/timedomain/test_floating.cpp), v_{k−1} kept as element state.
+// Checkpoints: the elements with run state (radiation, viscous damping, antisymmetric added
+// mass) write it with save_state and read it back with load_state (mbd/force.hpp), so a
+// resumed run continues bit for bit (tests/study/test_checkpoint_floating.cpp).
 // Depends on: mbd (Force, LinearForce), timedomain (memory), hydro (slow drift), waves.
 #pragma once
 
