@@ -134,9 +134,9 @@ void Simulator::set_data(const SimulationData& d) {
 }
 
 namespace {
-// Tag of the flat form (save_data): "abrs" and a format number, so that another vector is
-// not read as one.
-constexpr double kDataTag = 0x61627273 + 1e-3 * 1;
+// Tag of the flat form (save_data), so that another vector is not read as one: "abrs" as a
+// number (0x61627273) plus the format (1) in thousandths.
+constexpr double kDataTag = 1633841779.001;
 
 void put3(std::vector<double>& out, const Vec3& v) { out.insert(out.end(), {v.x(), v.y(), v.z()}); }
 

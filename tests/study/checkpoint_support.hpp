@@ -5,7 +5,8 @@
 // last checkpoint are lost and recomputed when it is resumed.
 #pragma once
 
-#include <cstdint>
+#include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
