@@ -8,14 +8,18 @@
 // The history is a circular buffer of the last N velocities stored twice (positions p and
 // p + N), so the window is always one contiguous block and the history force one
 // matrix-vector product with [dt K_1 … dt K_{N−1}, ½dt K_N] (n × nN); all of it is
-// allocated at set-up, nothing per step. Trapezoid error O(dt²). Measured
+// allocated at set-up, nothing per step; save_state/load_state carry the history to a
+// checkpoint and back, bit for bit. Trapezoid error O(dt²). Measured
 // (tests/timedomain/test_memory.cpp, analytic kernel, dt = 0.05 s, T = 60 s): the steady
 // force of a harmonic velocity within 0.18 % of Re{[B − iω(A − A∞)] V e^{−iωt}} at six ω;
 // 24 µs per 12 × 12 step with a 60 s window (docs/performance.md).
 // Depends on: kernels.hpp, Eigen.
 #pragma once
 
+#include <cstddef>
 #include <memory>
+#include <span>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -41,12 +45,23 @@ class RadiationMemory {
   virtual void push(const Eigen::Ref<const Eigen::VectorXd>& velocity) = 0;
   /// Back to rest: no history.
   virtual void reset() = 0;
+  /// The history (for checkpoints), appended to `out` as doubles: bit for bit what push()
+  /// has built up, so that a memory built from the same kernels and given it back by
+  /// load_state continues exactly.
+  virtual void save_state(std::vector<double>& out) const = 0;
+  /// Reads what save_state wrote from the front of `in` and advances `in` past it.
+  /// @throws std::invalid_argument when `in` is too short.
+  virtual void load_state(std::span<const double>& in) = 0;
   /// μ_n for the velocity ẋ_n of the current step, into `force` (n entries; no allocation).
   void force(const Eigen::Ref<const Eigen::VectorXd>& velocity, Eigen::Ref<Eigen::VectorXd> force) const {
     force = history();
     force.noalias() += instantaneous_gain() * velocity;
   }
 };
+
+/// For the memories' load_state: n doubles from the front of `in` into p, `in` advanced
+/// past them; std::invalid_argument when fewer are left.
+void take_memory_state(std::span<const double>& in, double* p, std::size_t n);
 
 /// Direct convolution of the sampled kernels (see the file header).
 class DirectConvolution final : public RadiationMemory {
@@ -61,6 +76,10 @@ class DirectConvolution final : public RadiationMemory {
   const Eigen::VectorXd& history() const override { return history_; }
   void push(const Eigen::Ref<const Eigen::VectorXd>& velocity) override;
   void reset() override;
+  /// The window's N velocities (the buffer's first half: its second half is the same),
+  /// the head and the history force.
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
   int window_steps() const { return N_; }  ///< N: the memory in steps
 
  private:

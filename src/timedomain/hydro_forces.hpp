@@ -8,11 +8,15 @@
 // O(ωh) near resonances (measured: 1.7 % at ωh = 0.03 on a barge's pitch resonance). The
 // velocity-dependent elements here use v(t_k) ≈ (3 v_k − v_{k−1})/2 instead (second order:
 // 0.1 % there; tests/timedomain/test_floating.cpp), v_{k−1} kept as element state.
+// Checkpoints: the elements with run state (radiation, viscous damping, antisymmetric added
+// mass) write it with save_state and read it back with load_state (mbd/force.hpp), so a
+// resumed run continues bit for bit (tests/study/test_checkpoint_floating.cpp).
 // Depends on: mbd (Force, LinearForce), timedomain (memory), hydro (slow drift), waves.
 #pragma once
 
 #include <complex>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -41,6 +45,9 @@ class RadiationForce final : public mbd::Force {
   double non_conservative_power(const mbd::ForceState& s) const override;
   void advance(const mbd::ForceState& s, double h) override;
   bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// magnitude, the memory's history, ẋ(t_k) kept for advance, v_{k−1}, the pending flag.
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
   const RadiationMemory& memory() const { return *memory_; }
 
  private:
@@ -68,6 +75,9 @@ class AntisymmetricAddedMassForce final : public mbd::Force {
   double non_conservative_power(const mbd::ForceState& s) const override;
   void advance(const mbd::ForceState& s, double h) override;
   bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// magnitude, v_{k−2}, v_{k−1}, v_k.
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
 
  private:
   Eigen::MatrixXd Aa_;
@@ -132,6 +142,9 @@ class ViscousDampingForce final : public mbd::Force {
   double non_conservative_power(const mbd::ForceState& s) const override;
   void advance(const mbd::ForceState& s, double h) override;
   bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// magnitude, v_{k−1} and v_k per body.
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
 
  private:
   mbd::Vec6 force_on(const mbd::ForceState& s, std::size_t i) const;
