@@ -161,14 +161,60 @@ double AntisymmetricAddedMassForce::non_conservative_power(const mbd::ForceState
   return -v_.dot(F_) / h_;
 }
 
+// ---- phasors of the wave sums ------------------------------------------------------------------
+
+PhasorCache::PhasorCache(const std::vector<double>& omega)
+    : omega_(Eigen::Map<const Eigen::ArrayXd>(omega.data(), static_cast<Eigen::Index>(omega.size()))) {
+  const auto n = omega_.size();
+  c_.setZero(n);
+  s_.setZero(n);
+  rc_.setZero(n);
+  rs_.setZero(n);
+  tmp_.setZero(n);
+}
+
+bool PhasorCache::update(double t) {
+  if (valid_ && t == t_) return false;
+  constexpr double kSameStep = 1e-6;  // relative: t − t' = h up to the rounding of the engine's clock
+  const double d = t - t_;
+  if (valid_ && h_ > 0 && rotations_ < kResync && std::abs(d - h_) <= kSameStep * h_) {
+    // z ← z e^{iωh}, then e^{iωδ} to second order.
+    tmp_ = c_ * rc_ - s_ * rs_;
+    s_ = s_ * rc_ + c_ * rs_;
+    c_ = tmp_;
+    if (const double delta = d - h_; delta != 0.0) {
+      const double d2 = 0.5 * delta * delta;
+      tmp_ = c_ * (1.0 - d2 * omega_.square()) - s_ * (delta * omega_);
+      s_ = s_ * (1.0 - d2 * omega_.square()) + c_ * (delta * omega_);
+      c_ = tmp_;
+    }
+    ++rotations_;
+  } else {
+    if (valid_ && !(h_ > 0) && d > 0) {  // the first step: its rotation, once
+      h_ = d;
+      for (Eigen::Index i = 0; i < omega_.size(); ++i) {
+        rc_[i] = std::cos(omega_[i] * h_);
+        rs_[i] = std::sin(omega_[i] * h_);
+      }
+    }
+    for (Eigen::Index i = 0; i < omega_.size(); ++i) {
+      const double a = omega_[i] * t;
+      c_[i] = std::cos(a);
+      s_[i] = std::sin(a);
+    }
+    rotations_ = 0;
+  }
+  t_ = t;
+  valid_ = true;
+  return true;
+}
+
 // ---- first-order wave excitation -------------------------------------------------------------
 
 WaveExcitationForce::WaveExcitationForce(std::string name, std::vector<int> bodies, std::vector<double> omega,
                                          Eigen::MatrixXcd H, double ramp)
     : Force(std::move(name), std::move(bodies)), omega_(std::move(omega)), Hre_(H.real().transpose()),
-      Him_(H.imag().transpose()), ramp_(ramp) {
-  c_.setZero(static_cast<Eigen::Index>(omega_.size()));
-  s_.setZero(static_cast<Eigen::Index>(omega_.size()));
+      Him_(H.imag().transpose()), ramp_(ramp), phasors_(omega_) {
   F_.setZero(Hre_.rows());
 }
 
@@ -181,26 +227,28 @@ void WaveExcitationForce::validate(int n_bodies) const {
     throw std::invalid_argument(fmt::format("force '{}': excitation and ramp must be finite (ramp ≥ 0)", name()));
 }
 
-void WaveExcitationForce::force(double t, Eigen::Ref<Eigen::VectorXd> out) const {
+void WaveExcitationForce::evaluate(double t) const {
+  if (!phasors_.update(t) && cached_) return;
   // Re{H e^{−iωt}} = Hre cos ωt + Him sin ωt.
-  for (std::size_t i = 0; i < omega_.size(); ++i) {
-    const double a = omega_[i] * t;
-    c_[static_cast<Eigen::Index>(i)] = std::cos(a);
-    s_[static_cast<Eigen::Index>(i)] = std::sin(a);
-  }
-  out.noalias() = Hre_ * c_;
-  out.noalias() += Him_ * s_;
-  out *= ramp_factor(t, ramp_);
+  F_.noalias() = Hre_ * phasors_.cos().matrix();
+  F_.noalias() += Him_ * phasors_.sin().matrix();
+  F_ *= ramp_factor(t, ramp_);
+  cached_ = true;
+}
+
+void WaveExcitationForce::force(double t, Eigen::Ref<Eigen::VectorXd> out) const {
+  evaluate(t);
+  out = F_;
 }
 
 void WaveExcitationForce::add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) {
-  force(s.time(), F_);
+  evaluate(s.time());
   scatter(bodies(), F_, f);
   magnitude_ = F_.norm();
 }
 
 double WaveExcitationForce::non_conservative_power(const mbd::ForceState& s) const {
-  force(s.time(), F_);
+  evaluate(s.time());
   double p = 0.0;
   for (std::size_t i = 0; i < bodies().size(); ++i) {
     const auto k = static_cast<Eigen::Index>(6 * i);
@@ -319,10 +367,34 @@ WaveDriftForce::WaveDriftForce(std::string name, std::vector<int> bodies,
                                Eigen::MatrixXd drift, double ramp)
     : Force(std::move(name), std::move(bodies)), components_(std::move(components)), drift_(std::move(drift)),
       ramp_(ramp) {
-  per_dof_.resize(static_cast<std::size_t>(drift_.cols()));
-  for (Eigen::Index d = 0; d < drift_.cols(); ++d)
-    per_dof_[static_cast<std::size_t>(d)].assign(drift_.col(d).data(), drift_.col(d).data() + drift_.rows());
   F_.setZero(drift_.cols());
+  Sr_.setZero(6), Si_.setZero(6), Tr_.setZero(6), Ti_.setZero(6);
+  // Weights only where the sizes agree (validate() reports the rest).
+  if (components_.size() * 6 != static_cast<std::size_t>(drift_.cols())) return;
+  for (std::size_t b = 0; b < components_.size(); ++b) {
+    const auto& cs = components_[b];
+    if (static_cast<Eigen::Index>(cs.size()) != drift_.rows()) return;
+  }
+  for (std::size_t b = 0; b < components_.size(); ++b) {
+    const auto& cs = components_[b];
+    const auto nc = static_cast<Eigen::Index>(cs.size());
+    Eigen::MatrixXd wr(6, nc), wi(6, nc), ur(6, nc), ui(6, nc);
+    std::vector<double> omega;
+    for (Eigen::Index i = 0; i < nc; ++i) {
+      const hydro::WaveComponent& c = cs[static_cast<std::size_t>(i)];
+      omega.push_back(c.omega);
+      for (Eigen::Index k = 0; k < 6; ++k) {
+        const double d = drift_(i, static_cast<Eigen::Index>(6 * b) + k);
+        const double m = c.amplitude * std::sqrt(std::abs(d)), sg = d > 0.0 ? 1.0 : (d < 0.0 ? -1.0 : 0.0);
+        wr(k, i) = m * std::cos(c.phase);
+        wi(k, i) = m * std::sin(c.phase);
+        ur(k, i) = sg * wr(k, i);
+        ui(k, i) = sg * wi(k, i);
+      }
+    }
+    Wre_.push_back(wr), Wim_.push_back(wi), Ure_.push_back(ur), Uim_.push_back(ui);
+    phasors_.emplace_back(omega);
+  }
 }
 
 void WaveDriftForce::validate(int n_bodies) const {
@@ -337,20 +409,42 @@ void WaveDriftForce::validate(int n_bodies) const {
   if (!drift_.allFinite()) throw std::invalid_argument(fmt::format("force '{}': drift values must be finite", name()));
 }
 
-void WaveDriftForce::force(double t, Eigen::Ref<Eigen::VectorXd> out) const {
+// hydro::newman_slow_drift per DOF, Re(Σ_i sgn(D_i) c_i · conj Σ_i c_i) with
+// c_i = a_i √|D_i| e^{i(ω_i t + φ_i)}, the same sums with e^{iω_i t} from the phasor cache.
+void WaveDriftForce::evaluate(double t) const {
+  if (cached_ && t == t_) return;
   const double r = ramp_factor(t, ramp_);
-  for (Eigen::Index d = 0; d < out.size(); ++d)
-    out[d] = r * r * hydro::newman_slow_drift(components_[static_cast<std::size_t>(d / 6)], per_dof_[static_cast<std::size_t>(d)], t);
+  for (std::size_t b = 0; b < phasors_.size(); ++b) {
+    PhasorCache& z = phasors_[b];
+    z.update(t);
+    const auto c = z.cos().matrix(), s = z.sin().matrix();
+    Sr_.noalias() = Wre_[b] * c;
+    Sr_.noalias() -= Wim_[b] * s;
+    Si_.noalias() = Wre_[b] * s;
+    Si_.noalias() += Wim_[b] * c;
+    Tr_.noalias() = Ure_[b] * c;
+    Tr_.noalias() -= Uim_[b] * s;
+    Ti_.noalias() = Ure_[b] * s;
+    Ti_.noalias() += Uim_[b] * c;
+    F_.segment<6>(static_cast<Eigen::Index>(6 * b)) = r * r * (Tr_.cwiseProduct(Sr_) + Ti_.cwiseProduct(Si_));
+  }
+  t_ = t;
+  cached_ = true;
+}
+
+void WaveDriftForce::force(double t, Eigen::Ref<Eigen::VectorXd> out) const {
+  evaluate(t);
+  out = F_;
 }
 
 void WaveDriftForce::add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) {
-  force(s.time(), F_);
+  evaluate(s.time());
   scatter(bodies(), F_, f);
   magnitude_ = F_.norm();
 }
 
 double WaveDriftForce::non_conservative_power(const mbd::ForceState& s) const {
-  force(s.time(), F_);
+  evaluate(s.time());
   double p = 0.0;
   for (std::size_t i = 0; i < bodies().size(); ++i) {
     const auto k = static_cast<Eigen::Index>(6 * i);

@@ -8,6 +8,12 @@
 // O(ωh) near resonances (measured: 1.7 % at ωh = 0.03 on a barge's pitch resonance). The
 // velocity-dependent elements here use v(t_k) ≈ (3 v_k − v_{k−1})/2 instead (second order:
 // 0.1 % there; tests/timedomain/test_floating.cpp), v_{k−1} kept as element state.
+// Wave sums (excitation, slow drift): e^{iω_i t} of every component by rotation from the
+// previous call's time (PhasorCache below) instead of 2 × components cos/sin per call, and
+// the force kept for repeated calls at the same t (the step's add_forces, then the record's
+// body_forces and power at the next state). Measured against the direct cos/sin sums over
+// 3 h at dt = 0.05 s: within 2.1e-13 of Σ|H_i| (drift: 8.5e-14 of (Σ a_i √|D_i|)²;
+// tests/timedomain/test_wave_sums.cpp); the direct sums' own rounding of ω t is up to 1.2e-12 there.
 // Depends on: mbd (Force, LinearForce), timedomain (memory), hydro (slow drift), waves.
 #pragma once
 
@@ -76,6 +82,31 @@ class AntisymmetricAddedMassForce final : public mbd::Force {
   mutable Eigen::VectorXd v_, F_;
 };
 
+/// cos ω_i t and sin ω_i t of a set of frequencies at the times asked, in order: from the
+/// previous time t' by the rotation e^{iω(t − t')} = e^{iωh} e^{iωδ}, h the first step seen
+/// (e^{iωh} computed once), δ = t − t' − h (exact, |δ| ≤ 1e-6 h: the engine's t accumulates
+/// rounding), e^{iωδ} = 1 + iωδ − (ωδ)²/2 (error (ωδ)³/6 < 1e-20); exactly by std::cos/std::sin
+/// at the first call, every kResync rotations, and whenever t − t' is not ≈ h (a jump, a
+/// step back, another step). Rounding grows by ≈ 2ε per rotation (ε = 2.2e-16): ≤ 1.2e-13
+/// between re-syncs. Element state: a copy continues bit for bit like the original.
+class PhasorCache {
+ public:
+  static constexpr int kResync = 256;
+  PhasorCache() = default;
+  explicit PhasorCache(const std::vector<double>& omega);
+  /// Brings cos/sin to time t (no allocation). Returns false when t is the cached time.
+  bool update(double t);
+  const Eigen::ArrayXd& cos() const { return c_; }
+  const Eigen::ArrayXd& sin() const { return s_; }
+  double time() const { return t_; }
+
+ private:
+  Eigen::ArrayXd omega_, c_, s_, rc_, rs_, tmp_;
+  double t_ = 0.0, h_ = 0.0;
+  bool valid_ = false;
+  int rotations_ = 0;
+};
+
 /// ramp(t) Re Σ_i H_i e^{−iω_i t}: H (components × n) is the complex force per component
 /// (amplitude Â_i times F(ω_i) per unit amplitude). Power F·ẋ (input).
 class WaveExcitationForce final : public mbd::Force {
@@ -92,10 +123,13 @@ class WaveExcitationForce final : public mbd::Force {
   void force(double t, Eigen::Ref<Eigen::VectorXd> out) const;
 
  private:
+  void evaluate(double t) const;  // into F_ (cached per t)
   std::vector<double> omega_;
   Eigen::MatrixXd Hre_, Him_;  // n × components
   double ramp_;
-  mutable Eigen::VectorXd c_, s_, F_;  // scratch
+  mutable PhasorCache phasors_;
+  mutable Eigen::VectorXd F_;  // the force at phasors_.time()
+  mutable bool cached_ = false;
 };
 
 /// −C Δx − m·gravity per body (floating.hpp): LinearForce with the buoyancy at rest. Its
@@ -156,11 +190,17 @@ class WaveDriftForce final : public mbd::Force {
   void force(double t, Eigen::Ref<Eigen::VectorXd> out) const;
 
  private:
+  void evaluate(double t) const;  // into F_ (cached per t)
   std::vector<std::vector<hydro::WaveComponent>> components_;  // per body
   Eigen::MatrixXd drift_;          // components × n
-  std::vector<std::vector<double>> per_dof_;  // drift_ by column (for newman_slow_drift)
   double ramp_;
-  mutable Eigen::VectorXd F_;
+  // hydro::newman_slow_drift as sums over e^{iω_i t}: per body, rows its 6 DOFs, columns the
+  // components: W = a_i √|D_id| e^{iφ_i} (re, im) and U = sgn(D_id) W; F_d = Re(Σ U z · conj Σ W z).
+  std::vector<Eigen::MatrixXd> Wre_, Wim_, Ure_, Uim_;
+  mutable std::vector<PhasorCache> phasors_;  // per body
+  mutable Eigen::VectorXd F_, Sr_, Si_, Tr_, Ti_;
+  mutable double t_ = 0.0;
+  mutable bool cached_ = false;
 };
 
 }  // namespace abreast::timedomain

@@ -4,6 +4,7 @@
 abreast_test(test_timedomain unit
   ${CMAKE_CURRENT_LIST_DIR}/test_kernels.cpp
   ${CMAKE_CURRENT_LIST_DIR}/test_memory.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_wave_sums.cpp
   ${CMAKE_CURRENT_LIST_DIR}/../mbd/alloc_counter.cpp
   DEPS abreast_timedomain)
 abreast_test(test_timedomain_bem validation
