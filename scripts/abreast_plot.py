@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Figures of an abreast (or Capytaine-layout) frequency-domain results file.
+"""Figures of an abreast (or Capytaine-layout) frequency-domain results file, or of a simulation file.
 
 Run by `abreast plot OUT.nc [--reference OTHER.nc] -o DIR [--omega W]`, or directly with
 /usr/bin/python3. Writes PNGs into DIR, each with labelled axes and units:
@@ -14,8 +14,20 @@ The reference file's curves are drawn dashed (its body matched by name, or its o
 and headings, e.g. with a damping lid) drawn dotted in the colour of each body's or gauge's
 curve, in added_mass, radiation_damping, excitation_<DOF> and elevation; its label says
 which variant it is (default: its file name).
+A simulation file of `abreast simulate` (a `time` variable, no `omega`) with floating bodies:
+  kernels.png                             K_ii(t) per DOF (Surge-Surge ... Yaw-Yaw), one curve
+                                          per floating body, when it has retardation_kernel
+  kernel_<RADIATING>_<INFLUENCED>.png     `--kernel RADIATING,INFLUENCED`: K_ij(t), and K_ji(t)
+                                          dashed (reciprocity), DOF names of radiating_dof
+  motion.png                              motion (time, body, dof) of the floating bodies
+  <component>.png                         excitation_force, radiation_force, hydrostatic_force,
+                                          drift_force, viscous_force per DOF and body (a
+                                          component that is zero throughout is left out)
+Every PNG carries a `Description` text chunk: JSON {"figure", "panels": [{"title", "xlabel",
+"ylabel", "curves", "labels"}]} read back from the drawn axes (what the tests check).
 Exit codes: 0 done, 2 bad input file, 3 a Python module is missing.
 """
+import json
 import argparse
 import math
 import os
@@ -151,9 +163,19 @@ def heading_match(ref, beta):
     return int(idx[0]) if idx.size else None
 
 
+def describe(fig, name):
+    """The figure's panels as drawn (titles, axis labels, curve count and labels), as JSON."""
+    def curves(ax):  # data curves: reference lines (axhline) carry matplotlib's "_child" labels
+        return [str(l.get_label()) for l in ax.lines if not str(l.get_label()).startswith("_")]
+    panels = [{"title": ax.get_title(), "xlabel": ax.get_xlabel(), "ylabel": ax.get_ylabel(),
+               "curves": len(curves(ax)), "labels": curves(ax)}
+              for ax in fig.axes if ax.get_visible() and ax.get_label() != "<colorbar>"]
+    return json.dumps({"figure": os.path.splitext(name)[0], "panels": panels}, ensure_ascii=True)
+
+
 def save(fig, out_dir, name, written):
     path = os.path.join(out_dir, name)
-    fig.savefig(path, dpi=DPI)
+    fig.savefig(path, dpi=DPI, metadata={"Description": describe(fig, name)})
     plt.close(fig)
     written.append(path)
 
@@ -307,6 +329,140 @@ def plot_map(res, omega, out_dir, written):
     save(fig, out_dir, "elevation_map.png", written)
 
 
+class Simulation:
+    """The floating-body variables of a simulation file (io/simulation_output.hpp)."""
+
+    COMPONENTS = (("excitation_force", "Wave excitation"), ("radiation_force", "Radiation memory"),
+                  ("hydrostatic_force", "Hydrostatic"), ("drift_force", "Wave drift"),
+                  ("viscous_force", "Viscous damping"))
+
+    def __init__(self, path):
+        self.path = path
+        try:
+            ds = netCDF4.Dataset(path)
+        except (OSError, RuntimeError) as e:
+            raise BadInput(f"{path}: cannot open as NetCDF ({e})")
+        try:
+            ds.set_auto_mask(False)
+            v = ds.variables
+            self.time = np.asarray(v["time"][:], dtype=float)
+            self.bodies = [str(x) for x in v["body"][:]] if "body" in v else []
+            self.motion = np.asarray(v["motion"][:], dtype=float) if "motion" in v else None  # time, body, dof
+            self.forces = {k: np.asarray(v[k][:], dtype=float) for k, _ in self.COMPONENTS if k in v}
+            self.kernel_time = self.K = None
+            self.kernel_dofs = []
+            if "retardation_kernel" in v and "kernel_time" in v:
+                self.kernel_time = np.asarray(v["kernel_time"][:], dtype=float)
+                self.K = np.asarray(v["retardation_kernel"][:], dtype=float)  # kernel_time, radiating, influenced
+                self.kernel_dofs = [str(x) for x in v["radiating_dof"][:]]
+            self.floating_dofs = ([str(x) for x in v["radiating_dof"][:]] if "radiating_dof" in v
+                                  else self.kernel_dofs)
+        finally:
+            ds.close()
+        if self.motion is None and self.K is None:
+            raise BadInput(f"{path}: a simulation without floating bodies (no motion, no retardation_kernel)")
+        # Floating bodies: those named in the DOF names of the hydrodynamic matrices, else all.
+        named = {d.split("__")[0] for d in self.floating_dofs}
+        self.floating = [b for b in self.bodies if b in named] or list(self.bodies)
+
+    def kernel_index(self, name):
+        return self.kernel_dofs.index(name) if name in self.kernel_dofs else None
+
+
+def time_grid(n):
+    return grid_of_axes(n, width=4.6 if n > 1 else 7.5, height=2.8 if n > 1 else 4.0)
+
+
+def kernel_unit(radiating, influenced):
+    """K(t) = (2/π)∫B(ω) cos ωt dω: B's unit times rad/s, force (moment) per displacement (rotation)."""
+    force = "N·m" if influenced.split("__")[-1] in ROTATIONS else "N"
+    motion = "rad" if radiating.split("__")[-1] in ROTATIONS else "m"
+    return f"{force}/{motion}"
+
+
+def plot_kernels(sim, out_dir, written):
+    if sim.K is None:
+        print(f"abreast plot: {os.path.basename(sim.path)} has no retardation_kernel (radiation: none): no kernels.png",
+              file=sys.stderr)
+        return
+    fig, axes = time_grid(6)
+    for ax, dof in zip(axes, DOFS):
+        for body in sim.floating:
+            i = sim.kernel_index(f"{body}__{dof}")
+            if i is not None:
+                ax.plot(sim.kernel_time, sim.K[:, i, i], label=body)
+        k = DOFS.index(dof) + 1
+        ax.set_title(f"{dof}–{dof}")
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel(f"K{k}{k}(t) ({kernel_unit(dof, dof)})")
+        ax.axhline(0.0, color="k", lw=0.5)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"Retardation kernels (diagonal): {os.path.basename(sim.path)}")
+    fig.tight_layout()
+    save(fig, out_dir, "kernels.png", written)
+
+
+def plot_kernel_pair(sim, pair, out_dir, written):
+    rad, inf = pair.split(",")
+    j, i = sim.kernel_index(rad), sim.kernel_index(inf)
+    if sim.K is None or i is None or j is None:
+        raise BadInput(f"{sim.path}: no retardation kernel for the pair {pair}")
+    fig, axes = time_grid(1)
+    ax = axes[0]
+    ax.plot(sim.kernel_time, sim.K[:, j, i], label=f"K({inf}, {rad})")
+    if i != j:
+        ax.plot(sim.kernel_time, sim.K[:, i, j], "--", label=f"K({rad}, {inf})")
+    ax.set_title(f"radiating {rad}, influenced {inf}")
+    ax.set_xlabel("t (s)")
+    ax.set_ylabel(f"K(t) ({kernel_unit(rad, inf)})")
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.suptitle(f"Retardation kernel: {os.path.basename(sim.path)}")
+    fig.tight_layout()
+    save(fig, out_dir, f"kernel_{rad}_{inf}.png", written)
+
+
+def plot_time_series(sim, data, title, tunit, runit, name, out_dir, written):
+    fig, axes = time_grid(6)
+    for ax, (d, dof) in zip(axes, enumerate(DOFS)):
+        for body in sim.floating:
+            ax.plot(sim.time, data[:, sim.bodies.index(body), d], label=body)
+        ax.set_title(dof)
+        ax.set_xlabel("t (s)")
+        ax.set_ylabel(f"{dof} ({dof_unit(dof, tunit, runit)})")
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(f"{title}: {os.path.basename(sim.path)}")
+    fig.tight_layout()
+    save(fig, out_dir, name, written)
+
+
+def plot_simulation(sim, pair, out_dir, written):
+    plot_kernels(sim, out_dir, written)
+    if pair:
+        plot_kernel_pair(sim, pair, out_dir, written)
+    if sim.motion is not None:
+        plot_time_series(sim, sim.motion, "Motion of the reference points (COG)", "m", "rad", "motion.png", out_dir,
+                         written)
+    for key, title in Simulation.COMPONENTS:
+        data = sim.forces.get(key)
+        if data is None or not np.any(data[:, [sim.bodies.index(b) for b in sim.floating], :]):
+            continue
+        plot_time_series(sim, data, f"{title} force (at the COG, global axes)", "N", "N·m", f"{key}.png", out_dir,
+                         written)
+
+
+def is_simulation(path):
+    """A `time` variable and no `omega`: a simulation file of abreast simulate."""
+    try:
+        with netCDF4.Dataset(path) as ds:
+            return "time" in ds.variables and "omega" not in ds.variables
+    except (OSError, RuntimeError):
+        return False
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("results")
@@ -315,7 +471,19 @@ def main():
     p.add_argument("--omega", type=float, help="frequency of the elevation map, rad/s")
     p.add_argument("--compare", help="a variant of the same case drawn dotted (e.g. with a damping lid)")
     p.add_argument("--compare-label", help="what the --compare file is (default: its file name)")
+    p.add_argument("--kernel", help="simulation files: K(t) of one pair RADIATING,INFLUENCED (DOF names)")
     a = p.parse_args()
+    if is_simulation(a.results):
+        try:
+            sim = Simulation(a.results)
+            os.makedirs(a.output, exist_ok=True)
+            written = []
+            plot_simulation(sim, a.kernel, a.output, written)
+        except BadInput as e:
+            print(f"abreast plot: {e}", file=sys.stderr)
+            return 2
+        print(f"abreast plot: wrote {len(written)} figures in {a.output}")
+        return 0
     try:
         res = Results(a.results)
         ref = Results(a.reference) if a.reference else None

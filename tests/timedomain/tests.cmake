@@ -37,3 +37,13 @@ add_test(NAME Examples.FloatingBargeRuns
   COMMAND ${CMAKE_COMMAND} -DABREAST=$<TARGET_FILE:abreast> -DEXAMPLES=${CMAKE_CURRENT_SOURCE_DIR}/examples
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/example_floating -P ${CMAKE_CURRENT_LIST_DIR}/run_floating_example.cmake)
 set_tests_properties(Examples.FloatingBargeRuns PROPERTIES LABELS validation)
+# `abreast plot` on simulation files (src/cli/plot.cpp): a short run on the fixture's td_barge.nc.
+add_executable(test_plot_simulation ${CMAKE_CURRENT_LIST_DIR}/test_plot_simulation.cpp)
+target_compile_options(test_plot_simulation PRIVATE ${ABREAST_WARNINGS})
+target_include_directories(test_plot_simulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_compile_definitions(test_plot_simulation PRIVATE ABREAST_TD_DATABASES="${ABREAST_TD_DATABASES}"
+  ABREAST_BINARY="$<TARGET_FILE:abreast>")
+target_link_libraries(test_plot_simulation PRIVATE GTest::gmock GTest::gtest GTest::gtest_main)
+add_dependencies(test_plot_simulation abreast)
+gtest_discover_tests(test_plot_simulation PROPERTIES LABELS validation FIXTURES_REQUIRED timedomain_databases
+  DISCOVERY_TIMEOUT 60)
