@@ -2,23 +2,30 @@
 // 60 s memory, an irregular sea of 200 components, one core: ≥ 1,000× real time with direct
 // convolution, ≥ 10,000× with state space). The database is a real BEM run, built once in
 // memory (bench/two_ships.yaml: a 250 × 40 × 12 m and a 200 × 32 × 10 m box side by side, 5 m
-// gap, 524 hull panels plus lids, 0.05-2.0 rad/s every 0.05 and ω = ∞, heading 150°, mean
-// drift), timed as BM_DatabaseSetup. The model is what `abreast simulate` builds
+// gap, 854 hull panels, 1314 unknowns with the lids, 0.05-2.0 rad/s every 0.05 and ω = ∞,
+// heading 150°, mean drift, a damping lid on the gap), timed as BM_DatabaseSetup. A∞ is the
+// BEM's ω = ∞ result (added_mass_infinite: bem): on this coarse mesh Ogilvie's differs from it
+// by 13 % of the diagonal, so `auto` would take Ogilvie's, which add_floating_bodies then
+// refuses as too asymmetric (‖M_s⁻¹ A_a‖_∞ = 0.56 > 0.5; the BEM's: 0.19). The model is what `abreast simulate` builds
 // (timedomain::add_floating_bodies): mass block M + A∞, hydrostatics, radiation memory,
 // JONSWAP excitation (Hs 3 m, Tp 10 s, γ 3.3; 200 components over the band), Newman's slow
 // drift, linear roll damping, and a linear mooring (surge, sway, yaw springs of 120 s natural
 // period on each ship) with a linearised fender/hawser coupling in sway between them.
-// BM_Step/<method>/<drift>: mbd::Simulator::step(), 3 h of simulated time (216,000 steps).
+// BM_Step/<method>/<drift>: mbd::Simulator::step(), 1 h of simulated time (72,000 steps: on
+// this coarse mesh neither the kernels nor their state-space fit are passive everywhere, and
+// runs of 3 h can diverge; the counter final_abs_heave_m is NaN when one did).
 // The element benchmarks time what the step is made of, one at a time: the excitation sum,
 // the slow drift, the memory's force() + push(), and the bare SPOOK step (the same model
 // without waves and radiation memory).
 // Counters: x_real_time = simulated seconds per wall-clock second; states = the state-space
 // order (report.fit->states); window_steps = the convolution's N. Run with OMP_NUM_THREADS=1
-// (one core); results and how to rerun: docs/performance.md "Two coupled ships".
+// (one core); ABREAST_BENCH_CASE=FILE.yaml runs another case of two bodies. Results and how
+// to rerun: docs/performance.md "Two coupled ships".
 #include <benchmark/benchmark.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -42,7 +49,7 @@ namespace {
 
 constexpr double kDt = 0.05, kMemory = 60.0;
 constexpr int kComponents = 200;
-constexpr long kSteps = 216000;  // 3 h at dt = 0.05 s
+constexpr long kSteps = 72000;  // 1 h at dt = 0.05 s
 constexpr auto kAddedMassInfinite = td::AddedMassInfinite::bem;
 
 struct Setup {
@@ -54,7 +61,8 @@ const Setup& database() {
   static const Setup s = [] {
     Setup r;
     const auto t0 = std::chrono::steady_clock::now();
-    const abreast::io::FrequencyCase c = abreast::io::read_frequency_case(ABREAST_BENCH_CASE);
+    const char* other = std::getenv("ABREAST_BENCH_CASE");  // another case file (same two bodies)
+    const abreast::io::FrequencyCase c = abreast::io::read_frequency_case(other && *other ? other : ABREAST_BENCH_CASE);
     r.db = abreast::study::run_frequency_study(c).dataset;
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;

@@ -1,7 +1,9 @@
 # Frequency-domain database of the time-domain speed benchmark (bench/bench_timedomain_ships.cpp,
 # issue 11: two coupled ships, 12 DOFs): two ship-scale boxes side by side, 250 x 40 x 12 m draft
 # and 200 x 32 x 10 m, 5 m gap, COG at the waterline, radii of gyration 0.35 B, 0.25 L, 0.25 L;
-# 8 m panels (a few hundred: a coarse mesh, for speed, not accuracy), 0.05-2.0 rad/s every 0.05
+# 6 m panels (854 on the hulls, 1314 unknowns with the lids; coarse: lambda/8 at 0.9 rad/s, so B(omega)
+# is not positive definite above 1.6 rad/s; on 8 m panels the direct convolution of its kernels
+# diverges within the 3 h the benchmark runs, on 6 m it does not), 0.05-2.0 rad/s every 0.05
 # (pi/dw = 63 s of resolved memory, the benchmark's 60 s) and omega = inf, one heading (150 deg,
 # bow-quartering: every DOF excited), mean drift by pressure integration (Newman's slow drift in the
 # time domain), a damping lid on the gap. `abreast solve bench/two_ships.yaml -o two_ships.nc` writes the same database.

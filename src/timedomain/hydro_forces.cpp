@@ -368,33 +368,41 @@ WaveDriftForce::WaveDriftForce(std::string name, std::vector<int> bodies,
     : Force(std::move(name), std::move(bodies)), components_(std::move(components)), drift_(std::move(drift)),
       ramp_(ramp) {
   F_.setZero(drift_.cols());
-  Sr_.setZero(6), Si_.setZero(6), Tr_.setZero(6), Ti_.setZero(6);
+  X_.setZero(12), Y_.setZero(12);
   // Weights only where the sizes agree (validate() reports the rest).
   if (components_.size() * 6 != static_cast<std::size_t>(drift_.cols())) return;
-  for (std::size_t b = 0; b < components_.size(); ++b) {
-    const auto& cs = components_[b];
+  for (const auto& cs : components_)
     if (static_cast<Eigen::Index>(cs.size()) != drift_.rows()) return;
-  }
+  std::vector<std::vector<double>> omegas;
   for (std::size_t b = 0; b < components_.size(); ++b) {
     const auto& cs = components_[b];
     const auto nc = static_cast<Eigen::Index>(cs.size());
-    Eigen::MatrixXd wr(6, nc), wi(6, nc), ur(6, nc), ui(6, nc);
+    Eigen::MatrixXd g(12, nc);
+    Eigen::ArrayXd ar(nc), ai(nc);
     std::vector<double> omega;
     for (Eigen::Index i = 0; i < nc; ++i) {
       const hydro::WaveComponent& c = cs[static_cast<std::size_t>(i)];
       omega.push_back(c.omega);
+      ar[i] = c.amplitude * std::cos(c.phase);
+      ai[i] = c.amplitude * std::sin(c.phase);
       for (Eigen::Index k = 0; k < 6; ++k) {
         const double d = drift_(i, static_cast<Eigen::Index>(6 * b) + k);
-        const double m = c.amplitude * std::sqrt(std::abs(d)), sg = d > 0.0 ? 1.0 : (d < 0.0 ? -1.0 : 0.0);
-        wr(k, i) = m * std::cos(c.phase);
-        wi(k, i) = m * std::sin(c.phase);
-        ur(k, i) = sg * wr(k, i);
-        ui(k, i) = sg * wi(k, i);
+        g(k, i) = std::sqrt(std::abs(d));
+        g(k + 6, i) = (d > 0.0 ? 1.0 : (d < 0.0 ? -1.0 : 0.0)) * g(k, i);
       }
     }
-    Wre_.push_back(wr), Wim_.push_back(wi), Ure_.push_back(ur), Uim_.push_back(ui);
-    phasors_.emplace_back(omega);
+    G_.push_back(g), Are_.push_back(ar), Aim_.push_back(ai);
+    int shared = -1;
+    for (std::size_t o = 0; o < omegas.size(); ++o)
+      if (omegas[o] == omega) shared = static_cast<int>(o);
+    if (shared < 0) {
+      shared = static_cast<int>(omegas.size());
+      omegas.push_back(omega);
+      phasors_.emplace_back(omega);
+    }
+    phasor_of_.push_back(shared);
   }
+  zr_.setZero(drift_.rows()), zi_.setZero(drift_.rows());
 }
 
 void WaveDriftForce::validate(int n_bodies) const {
@@ -410,23 +418,19 @@ void WaveDriftForce::validate(int n_bodies) const {
 }
 
 // hydro::newman_slow_drift per DOF, Re(Σ_i sgn(D_i) c_i · conj Σ_i c_i) with
-// c_i = a_i √|D_i| e^{i(ω_i t + φ_i)}, the same sums with e^{iω_i t} from the phasor cache.
+// c_i = √|D_i| ζ_i, ζ_i = a_i e^{iφ_i} e^{iω_i t}, e^{iω_i t} from the phasor cache.
 void WaveDriftForce::evaluate(double t) const {
   if (cached_ && t == t_) return;
+  for (PhasorCache& z : phasors_) z.update(t);
   const double r = ramp_factor(t, ramp_);
-  for (std::size_t b = 0; b < phasors_.size(); ++b) {
-    PhasorCache& z = phasors_[b];
-    z.update(t);
-    const auto c = z.cos().matrix(), s = z.sin().matrix();
-    Sr_.noalias() = Wre_[b] * c;
-    Sr_.noalias() -= Wim_[b] * s;
-    Si_.noalias() = Wre_[b] * s;
-    Si_.noalias() += Wim_[b] * c;
-    Tr_.noalias() = Ure_[b] * c;
-    Tr_.noalias() -= Uim_[b] * s;
-    Ti_.noalias() = Ure_[b] * s;
-    Ti_.noalias() += Uim_[b] * c;
-    F_.segment<6>(static_cast<Eigen::Index>(6 * b)) = r * r * (Tr_.cwiseProduct(Sr_) + Ti_.cwiseProduct(Si_));
+  for (std::size_t b = 0; b < G_.size(); ++b) {
+    const PhasorCache& z = phasors_[static_cast<std::size_t>(phasor_of_[b])];
+    zr_ = Are_[b] * z.cos() - Aim_[b] * z.sin();
+    zi_ = Are_[b] * z.sin() + Aim_[b] * z.cos();
+    X_.noalias() = G_[b] * zr_.matrix();
+    Y_.noalias() = G_[b] * zi_.matrix();
+    F_.segment<6>(static_cast<Eigen::Index>(6 * b)) =
+        r * r * (X_.tail<6>().cwiseProduct(X_.head<6>()) + Y_.tail<6>().cwiseProduct(Y_.head<6>()));
   }
   t_ = t;
   cached_ = true;

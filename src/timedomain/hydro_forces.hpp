@@ -12,7 +12,7 @@
 // previous call's time (PhasorCache below) instead of 2 × components cos/sin per call, and
 // the force kept for repeated calls at the same t (the step's add_forces, then the record's
 // body_forces and power at the next state). Measured against the direct cos/sin sums over
-// 3 h at dt = 0.05 s: within 2.1e-13 of Σ|H_i| (drift: 8.5e-14 of (Σ a_i √|D_i|)²;
+// 3 h at dt = 0.05 s: within 2.1e-13 of Σ|H_i| (drift: 7.6e-14 of (Σ a_i √|D_i|)²;
 // tests/timedomain/test_wave_sums.cpp); the direct sums' own rounding of ω t is up to 1.2e-12 there.
 // Depends on: mbd (Force, LinearForce), timedomain (memory), hydro (slow drift), waves.
 #pragma once
@@ -194,11 +194,15 @@ class WaveDriftForce final : public mbd::Force {
   std::vector<std::vector<hydro::WaveComponent>> components_;  // per body
   Eigen::MatrixXd drift_;          // components × n
   double ramp_;
-  // hydro::newman_slow_drift as sums over e^{iω_i t}: per body, rows its 6 DOFs, columns the
-  // components: W = a_i √|D_id| e^{iφ_i} (re, im) and U = sgn(D_id) W; F_d = Re(Σ U z · conj Σ W z).
-  std::vector<Eigen::MatrixXd> Wre_, Wim_, Ure_, Uim_;
-  mutable std::vector<PhasorCache> phasors_;  // per body
-  mutable Eigen::VectorXd F_, Sr_, Si_, Tr_, Ti_;
+  // hydro::newman_slow_drift as real weights on the complex components ζ_i = a_i e^{i(ω_i t + φ_i)}:
+  // per body G (12 × components), rows 0-5 √|D_id|, rows 6-11 sgn(D_id) √|D_id| (DOF d = row mod 6);
+  // X + iY = G ζ, S_d = X_d + iY_d, T_d = X_{6+d} + iY_{6+d}, F_d = Re(T_d conj S_d).
+  std::vector<Eigen::MatrixXd> G_;
+  std::vector<Eigen::ArrayXd> Are_, Aim_;     // a_i cos φ_i, a_i sin φ_i per body
+  std::vector<int> phasor_of_;                // per body: its entry of phasors_ (bodies with the same ω share one)
+  mutable std::vector<PhasorCache> phasors_;
+  mutable Eigen::ArrayXd zr_, zi_;
+  mutable Eigen::VectorXd F_, X_, Y_;
   mutable double t_ = 0.0;
   mutable bool cached_ = false;
 };

@@ -6,7 +6,7 @@
 // Tolerance kRoundOff = 1e-11 of Σ_i |H_i| (of (Σ_i a_i √|D_i|)² for the drift): the direct
 // sum's own rounding of the argument ω t is ε/2 · ω t ≤ 1.2e-12 rad at ω = 2 rad/s, t = 3 h
 // (ε = 2.2e-16), once in the reference and once at the cache's re-syncs; the rotations add
-// ≈ 2ε each, ≤ 256 between re-syncs (1.2e-13). Measured: 2.1e-13 (excitation), 8.5e-14 (drift).
+// ≈ 2ε each, ≤ 256 between re-syncs (1.2e-13). Measured: 2.1e-13 (excitation), 7.6e-14 (drift).
 #include <gtest/gtest.h>
 
 #include <cmath>
