@@ -1,12 +1,13 @@
 # Frequency-domain database of the time-domain speed benchmark (bench/bench_timedomain_ships.cpp,
 # issue 11: two coupled ships, 12 DOFs): two ship-scale boxes side by side, 250 x 40 x 12 m draft
 # and 200 x 32 x 10 m, 5 m gap, COG at the waterline, radii of gyration 0.35 B, 0.25 L, 0.25 L;
-# 6 m panels (854 on the hulls, 1314 unknowns with the lids; coarse: lambda/8 at 0.9 rad/s, so B(omega)
-# is not positive definite above 1.6 rad/s; on 8 m panels the direct convolution of its kernels
-# diverges within the 3 h the benchmark runs, on 6 m it does not), 0.05-2.0 rad/s every 0.05
-# (pi/dw = 63 s of resolved memory, the benchmark's 60 s) and omega = inf, one heading (150 deg,
-# bow-quartering: every DOF excited), mean drift by pressure integration (Newman's slow drift in the
-# time domain), a damping lid on the gap. `abreast solve bench/two_ships.yaml -o two_ships.nc` writes the same database.
+# 6 m panels (854 on the hulls, 1314 unknowns with the lids; coarse: lambda/8 = 6 m at 1.13 rad/s,
+# and B(omega) is not positive semi-definite above about 1.6 rad/s: over 3 h the state-space run
+# can diverge, and on 8 m panels the direct convolution does), 0.05-2.0 rad/s every 0.05 (pi/dw =
+# 63 s of resolved memory, the benchmark's 60 s) and omega = inf, one heading (150 deg,
+# bow-quartering: every DOF excited), mean drift by pressure integration (Newman's slow drift in
+# the time domain), a damping lid on the gap (undamped, the gap modes spike B at 0.8 rad/s).
+# `abreast solve bench/two_ships.yaml -o two_ships.nc` writes the same database to a file.
 environment: {rho: 1025.0, g: 9.81, depth: inf}
 bodies:
   - name: flng
@@ -24,6 +25,5 @@ bodies:
 frequencies: {start: 0.05, stop: 2.0, step: 0.05, include: [inf]}
 headings_deg: [150]
 drift: {method: pressure}
-# The gap's piston and sloshing modes damped (a damping lid, as tests/timedomain/data/td_two_barges.yaml):
-# undamped they spike B(omega) at 0.8 rad/s (8 frequencies flagged) and ring beyond the memory.
+# The gap's modes damped as in tests/timedomain/data/td_two_barges.yaml.
 damping_lid: {region: gap, epsilon: 0.05}

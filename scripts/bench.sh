@@ -8,6 +8,11 @@
 # solve) and the Green-function evaluations (bench_green), then the table of
 # total/zgetrf per size and thread count, double and single precision (docs/performance_bem.md).
 # About 3-4 minutes idle.
+#
+# `bash scripts/bench.sh BUILD timedomain`: the time-domain step of issue 11 on one core
+# (OMP_NUM_THREADS=1): bench_timedomain (the 12 × 12 memory alone) and bench_timedomain_ships
+# (two ships from a BEM database: the whole step and its elements; docs/performance.md). About
+# 3 minutes, half of it the BEM set-up.
 set -euo pipefail
 BUILD=${1:-build}
 WHAT=${2:-all}
@@ -33,6 +38,14 @@ for b in rows:
           f"{b['lu_s']:8.4f} {b['solve_s']:9.4f} {b['total_s']:8.4f} {b['zgetrf_s']:9.4f} {b['ratio']:6.2f} "
           f"{b['asm_solve_over_lu']:13.2f} {b['peak_rss_MB']:8.0f} {b['matrices_MB']:9.0f}")
 PY
+  echo "results in $OUT/ (machine, date and load in $OUT/machine.txt)"
+  exit 0
+fi
+if [ "$WHAT" = timedomain ]; then
+  for b in bench_timedomain bench_timedomain_ships; do
+    echo "== $b"
+    OMP_NUM_THREADS=1 "$BUILD/$b" --benchmark_out="$OUT/$b.json" --benchmark_out_format=json
+  done
   echo "results in $OUT/ (machine, date and load in $OUT/machine.txt)"
   exit 0
 fi
