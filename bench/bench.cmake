@@ -20,3 +20,7 @@ target_link_libraries(bench_timedomain PRIVATE abreast_timedomain benchmark::ben
 add_executable(bench_stability ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_stability.cpp)
 target_compile_options(bench_stability PRIVATE ${ABREAST_WARNINGS})
 target_link_libraries(bench_stability PRIVATE abreast_stability benchmark::benchmark)
+add_executable(bench_timedomain_ships ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_timedomain_ships.cpp)
+target_compile_options(bench_timedomain_ships PRIVATE ${ABREAST_WARNINGS})
+target_compile_definitions(bench_timedomain_ships PRIVATE ABREAST_BENCH_CASE="${CMAKE_CURRENT_SOURCE_DIR}/bench/two_ships.yaml")
+target_link_libraries(bench_timedomain_ships PRIVATE abreast_study abreast_timedomain benchmark::benchmark)

@@ -11,6 +11,12 @@
 // Checkpoints: the elements with run state (radiation, viscous damping, antisymmetric added
 // mass) write it with save_state and read it back with load_state (mbd/force.hpp), so a
 // resumed run continues bit for bit (tests/study/test_checkpoint_floating.cpp).
+// Wave sums (excitation, slow drift): e^{iω_i t} of every component by rotation from the
+// previous call's time (PhasorCache below) instead of 2 × components cos/sin per call, and
+// the force kept for repeated calls at the same t (the step's add_forces, then the record's
+// body_forces and power at the next state). Measured against the direct cos/sin sums over
+// 3 h at dt = 0.05 s: within 2.1e-13 of Σ|H_i| (drift: 7.6e-14 of (Σ a_i √|D_i|)²;
+// tests/timedomain/test_wave_sums.cpp); the direct sums' own rounding of ω t is up to 1.2e-12 there.
 // Depends on: mbd (Force, LinearForce), timedomain (memory), hydro (slow drift), waves.
 #pragma once
 
@@ -86,6 +92,34 @@ class AntisymmetricAddedMassForce final : public mbd::Force {
   mutable Eigen::VectorXd v_, F_;
 };
 
+/// cos ω_i t and sin ω_i t of a set of frequencies at the times asked, in order: from the
+/// previous time t' by the rotation e^{iω(t − t')} = e^{iωh} e^{iωδ}, h the first step seen
+/// (e^{iωh} computed once), δ = t − t' − h (exact, |δ| ≤ 1e-6 h: the engine's t accumulates
+/// rounding), e^{iωδ} = 1 + iωδ − (ωδ)²/2 (error (ωδ)³/6 < 1e-20); exactly by std::cos/std::sin
+/// at the first call, every kResync rotations, and whenever t − t' is not ≈ h (a jump, a
+/// step back, another step). Rounding grows by ≈ 2ε per rotation (ε = 2.2e-16): ≤ 1.2e-13
+/// between re-syncs. Element state: a copy continues bit for bit like the original.
+class PhasorCache {
+ public:
+  static constexpr int kResync = 256;
+  PhasorCache() = default;
+  explicit PhasorCache(const std::vector<double>& omega);
+  /// Brings cos/sin to time t (no allocation). Returns false when t is the cached time.
+  bool update(double t);
+  const Eigen::ArrayXd& cos() const { return c_; }
+  const Eigen::ArrayXd& sin() const { return s_; }
+  double time() const { return t_; }
+  /// Checkpoints: the cached phasors, rotations and clock (a resumed run rotates on bit for bit).
+  void save_state(std::vector<double>& out) const;
+  void load_state(std::span<const double>& in);
+
+ private:
+  Eigen::ArrayXd omega_, c_, s_, rc_, rs_, tmp_;
+  double t_ = 0.0, h_ = 0.0;
+  bool valid_ = false;
+  int rotations_ = 0;
+};
+
 /// ramp(t) Re Σ_i H_i e^{−iω_i t}: H (components × n) is the complex force per component
 /// (amplitude Â_i times F(ω_i) per unit amplitude). Power F·ẋ (input).
 class WaveExcitationForce final : public mbd::Force {
@@ -100,12 +134,17 @@ class WaveExcitationForce final : public mbd::Force {
   bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
   /// The force at time t (n entries), into out.
   void force(double t, Eigen::Ref<Eigen::VectorXd> out) const;
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
 
  private:
+  void evaluate(double t) const;  // into F_ (cached per t)
   std::vector<double> omega_;
   Eigen::MatrixXd Hre_, Him_;  // n × components
   double ramp_;
-  mutable Eigen::VectorXd c_, s_, F_;  // scratch
+  mutable PhasorCache phasors_;
+  mutable Eigen::VectorXd F_;  // the force at phasors_.time()
+  mutable bool cached_ = false;
 };
 
 /// −C Δx − m·gravity per body (floating.hpp): LinearForce with the buoyancy at rest. Its
@@ -167,13 +206,25 @@ class WaveDriftForce final : public mbd::Force {
   double non_conservative_power(const mbd::ForceState& s) const override;
   bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
   void force(double t, Eigen::Ref<Eigen::VectorXd> out) const;
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
 
  private:
+  void evaluate(double t) const;  // into F_ (cached per t)
   std::vector<std::vector<hydro::WaveComponent>> components_;  // per body
   Eigen::MatrixXd drift_;          // components × n
-  std::vector<std::vector<double>> per_dof_;  // drift_ by column (for newman_slow_drift)
   double ramp_;
-  mutable Eigen::VectorXd F_;
+  // hydro::newman_slow_drift as real weights on the complex components ζ_i = a_i e^{i(ω_i t + φ_i)}:
+  // per body G (12 × components), rows 0-5 √|D_id|, rows 6-11 sgn(D_id) √|D_id| (DOF d = row mod 6);
+  // X + iY = G ζ, S_d = X_d + iY_d, T_d = X_{6+d} + iY_{6+d}, F_d = Re(T_d conj S_d).
+  std::vector<Eigen::MatrixXd> G_;
+  std::vector<Eigen::ArrayXd> Are_, Aim_;     // a_i cos φ_i, a_i sin φ_i per body
+  std::vector<int> phasor_of_;                // per body: its entry of phasors_ (bodies with the same ω share one)
+  mutable std::vector<PhasorCache> phasors_;
+  mutable Eigen::ArrayXd zr_, zi_;
+  mutable Eigen::VectorXd F_, X_, Y_;
+  mutable double t_ = 0.0;
+  mutable bool cached_ = false;
 };
 
 }  // namespace abreast::timedomain
