@@ -8,6 +8,7 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -39,16 +40,20 @@ inline std::string diag6(const double* d) {
 
 /// Scenario text: the named database bodies floating (same names), the external springs as a
 /// `linear` element and the external dampers as viscous damping (both also in the database's
-/// RAO), `extra` appended (waves: ..., simulation keys are given here).
+/// RAO), `extra` appended (waves: ..., simulation keys are given here). `body_keys`, when
+/// given, adds keys to each body's map in order (e.g. "velocity: [0, 0, 0.01]"; "" for none).
 inline std::string floating_scenario(const std::string& database, const std::vector<std::string>& bodies,
                                      const std::string& radiation, double dt, double duration,
-                                     const std::string& extra) {
+                                     const std::string& extra, const std::vector<std::string>& body_keys = {}) {
   std::string s = "simulation: {duration: " + std::to_string(duration) + ", time_step: " + std::to_string(dt) +
                   ", output_step: " + std::to_string(dt) + "}\n";
   s += "hydrodynamics: {database: '" + (database_dir() / database).string() + "', radiation: " + radiation + "}\n";
   s += "bodies:\n";
-  for (const auto& b : bodies)
-    s += "  - {name: " + b + ", hydrodynamic_body: " + b + ", viscous_damping: {linear: " + diag6(kExternalDamping) + "}}\n";
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const std::string more = i < body_keys.size() && !body_keys[i].empty() ? ", " + body_keys[i] : "";
+    s += "  - {name: " + bodies[i] + ", hydrodynamic_body: " + bodies[i] + ", viscous_damping: {linear: " +
+         diag6(kExternalDamping) + "}" + more + "}\n";
+  }
   s += "forces:\n";
   for (const auto& b : bodies)
     s += "  - {type: linear, name: ext_" + b + ", bodies: [" + b + "], stiffness: " + diag6(kExternalStiffness) + "}\n";
@@ -112,6 +117,21 @@ inline std::size_t omega_index(const io::Dataset& d, double omega) {
   for (std::size_t w = 0; w < d.omegas.size(); ++w)
     if (std::abs(d.omegas[w] - omega) < std::abs(d.omegas[best] - omega)) best = w;
   return best;
+}
+
+/// A database matrix (added_mass, radiation_damping) at ω by linear interpolation between the
+/// two finite database frequencies around it (ω inside the finite band).
+inline Eigen::MatrixXd interpolate(const io::Dataset& d, const std::vector<Eigen::MatrixXd>& m, double omega) {
+  std::size_t lo = d.omegas.size(), hi = d.omegas.size();
+  for (std::size_t w = 0; w < d.omegas.size(); ++w) {
+    if (!(d.omegas[w] > 0) || !std::isfinite(d.omegas[w])) continue;
+    if (d.omegas[w] <= omega && (lo == d.omegas.size() || d.omegas[w] > d.omegas[lo])) lo = w;
+    if (d.omegas[w] >= omega && (hi == d.omegas.size() || d.omegas[w] < d.omegas[hi])) hi = w;
+  }
+  if (lo == d.omegas.size() || hi == d.omegas.size()) throw std::out_of_range("ω outside the database's band");
+  if (lo == hi) return m[lo];
+  const double t = (omega - d.omegas[lo]) / (d.omegas[hi] - d.omegas[lo]);
+  return (1 - t) * m[lo] + t * m[hi];
 }
 
 inline std::size_t heading_index(const io::Dataset& d, double heading_deg) {

@@ -27,3 +27,18 @@ target_link_libraries(test_floating PRIVATE abreast_io abreast_timedomain GTest:
 add_dependencies(test_floating abreast)
 gtest_discover_tests(test_floating PROPERTIES LABELS validation FIXTURES_REQUIRED timedomain_databases
   DISCOVERY_TIMEOUT 60)
+
+# The remaining "Done when" tests of issue 11 on the fixture's databases: free decay against
+# the frequency-domain natural periods, irregular seas against `abreast stats`, passivity and
+# energy, the pair's coupling against the 12×12 frequency-domain solution, and bad input.
+foreach(t decay)
+  add_executable(test_floating_${t} ${CMAKE_CURRENT_LIST_DIR}/test_floating_${t}.cpp)
+  target_compile_options(test_floating_${t} PRIVATE ${ABREAST_WARNINGS})
+  target_include_directories(test_floating_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+  target_compile_definitions(test_floating_${t} PRIVATE ABREAST_TD_DATABASES="${ABREAST_TD_DATABASES}"
+    ABREAST_BINARY="$<TARGET_FILE:abreast>" ABREAST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(test_floating_${t} PRIVATE abreast_io abreast_timedomain GTest::gtest GTest::gtest_main)
+  add_dependencies(test_floating_${t} abreast)
+  gtest_discover_tests(test_floating_${t} PROPERTIES LABELS validation FIXTURES_REQUIRED timedomain_databases
+    DISCOVERY_TIMEOUT 60)
+endforeach()
