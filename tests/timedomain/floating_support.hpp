@@ -71,8 +71,10 @@ inline Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& R) {
   return a.angle() * a.axis();
 }
 
-/// Runs the scenario, recording every `every`-th step from t ≥ t_from.
-inline Record run(const io::Scenario& sc, double t_from, int every = 1) {
+/// Runs the scenario, recording every `every`-th step from t ≥ t_from; `each(sim)` is called
+/// at every recorded step (after the motion is recorded).
+template <class Each>
+inline Record run(const io::Scenario& sc, double t_from, int every, Each&& each) {
   mbd::Simulator sim(sc.model, sc.options);
   const auto n_steps = static_cast<long>(std::lround(sc.duration / sc.options.time_step));
   std::vector<Eigen::Vector3d> c0;
@@ -91,8 +93,20 @@ inline Record run(const io::Scenario& sc, double t_from, int every = 1) {
     }
     r.t.push_back(sim.time());
     r.x.push_back(x);
+    each(sim);
   }
   return r;
+}
+
+inline Record run(const io::Scenario& sc, double t_from, int every = 1) {
+  return run(sc, t_from, every, [](const mbd::Simulator&) {});
+}
+
+/// Index of the simulator's force element named `name` (−1 if none).
+inline int element_index(const mbd::Simulator& sim, const std::string& name) {
+  for (int f = 0; f < sim.element_count(); ++f)
+    if (sim.element(f).name() == name) return f;
+  return -1;
 }
 
 /// Complex amplitude X of x(t) ≈ Re{X e^{−iωt}} + c by least squares (X = a + i b for
