@@ -251,6 +251,15 @@ double HydrostaticForce::conservative_power(const mbd::ForceState& s) const {
   return p;
 }
 
+// LinearForce's is its own total power minus conservative_power(), which here includes the
+// buoyancy's (conservative, in the potential above): added back, so that only the linear
+// element's non-conservative part remains (none, as C has no damping).
+double HydrostaticForce::non_conservative_power(const mbd::ForceState& s) const {
+  double p = LinearForce::non_conservative_power(s);
+  for (std::size_t i = 0; i < bodies().size(); ++i) p += buoyancy_[i].dot(s.velocity(bodies()[i]));
+  return p;
+}
+
 bool HydrostaticForce::body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const {
   displacement(s, dx_);
   out.noalias() = -C_ * dx_;

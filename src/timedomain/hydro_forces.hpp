@@ -110,6 +110,7 @@ class HydrostaticForce final : public mbd::LinearForce {
   void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
   double potential_energy(const mbd::ForceState& s) const override;
   double conservative_power(const mbd::ForceState& s) const override;
+  double non_conservative_power(const mbd::ForceState& s) const override;
   bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
 
  private:
