@@ -1,6 +1,7 @@
 // See scenario_floating.hpp.
 #include "io/scenario_floating.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -268,10 +269,20 @@ void finish_floating(const YamlReader& y, FloatingScenario& f, Scenario& s) {
     f.report = timedomain::add_floating_bodies(db, f.bodies, f.sea, f.spectrum.get(), f.options, s.options.time_step, s.model);
   } catch (const std::invalid_argument& e) {
     const std::string what = e.what();
-    const YAML::Node at = what.rfind("time step", 0) == 0 ? y.root()["simulation"]["time_step"]
+    const bool step = what.rfind("time step", 0) == 0;
+    const YAML::Node at = step ? y.root()["simulation"]["time_step"]
                           : (w.IsDefined() && what.find("wave") != std::string::npos) ? w
                                                                                         : h;
-    throw InputError(y.where(at), what, "a scenario the database can serve");
+    std::string expected = "a scenario the database can serve";
+    if (step && f.sea) {  // the longest step the highest component allows
+      double w_max = 0;
+      for (const auto& c : f.sea->components.components()) w_max = std::max(w_max, c.omega);
+      if (w_max > 0)
+        expected = fmt::format("a time_step ≤ {:.4g} s ({:g} steps per period of ω = {:.6g} rad/s)",
+                               2 * std::numbers::pi / (w_max * f.options.min_steps_per_period),
+                               f.options.min_steps_per_period, w_max);
+    }
+    throw InputError(y.where(at), what, expected);
   }
 }
 

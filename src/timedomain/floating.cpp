@@ -403,8 +403,8 @@ FloatingReport add_floating_bodies(const hydro::Database& db, const std::vector<
     const double steps = 2 * std::numbers::pi / (w_max * time_step);
     if (steps < options.min_steps_per_period)
       throw std::invalid_argument(fmt::format("time step {} s is too long for the highest wave component "
-                                              "(ω = {:.6g} rad/s, period {:.4g} s: {:.3g} steps per period, expected at "
-                                              "least {:g})",
+                                              "(ω = {:.6g} rad/s, period {:.4g} s: {:.3g} steps per period, fewer than the "
+                                              "{:g} required)",
                                               time_step, w_max, 2 * std::numbers::pi / w_max, steps,
                                               options.min_steps_per_period));
     Eigen::MatrixXcd H = interpolate_excitation(db, dofs, omega, sea->components.heading());
