@@ -56,7 +56,8 @@ RadiationForce::RadiationForce(std::string name, std::vector<int> bodies, std::u
 }
 
 RadiationForce::RadiationForce(const RadiationForce& o)
-    : Force(o), memory_(o.memory_->clone()), committed_(o.committed_), pending_(o.pending_), v_(o.v_), mu_(o.mu_) {}
+    : Force(o), memory_(o.memory_->clone()), committed_(o.committed_), previous_(o.previous_), pending_(o.pending_),
+      v_(o.v_), mu_(o.mu_) {}
 
 void RadiationForce::validate(int n_bodies) const {
   validate_moving_bodies(*this, n_bodies);
