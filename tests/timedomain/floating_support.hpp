@@ -1,7 +1,8 @@
 // Shared by the floating-body time-domain tests: the databases the ctest fixture
 // `timedomain_databases` writes with `abreast solve` (tests/timedomain/data/*.yaml), a scenario
-// run through the library (io::parse_scenario + mbd::Simulator), and the least-squares fit of
-// a steady harmonic a cos ωt + b sin ωt + c to a record.
+// run through the library (io::parse_scenario + mbd::Simulator; a callback per recorded step),
+// the least-squares fit of a steady harmonic a cos ωt + b sin ωt + c to a record, and the
+// database's A(ω), B(ω) interpolated linearly between its frequencies.
 #pragma once
 
 #include <cmath>

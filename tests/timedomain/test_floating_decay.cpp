@@ -8,7 +8,7 @@
 // decay rate σ from the extrema (parabolic interpolation; −σ = the slope of ln|x| against
 // time), over 6 periods starting at the 3rd crossing: the first period and a half carry the
 // start-up of the memory (the velocity jumps at t = 0; the kernel's non-oscillating part),
-// which shortens the first half-periods of heave by up to 5 %.
+// which changes the first half-periods of heave by ±5 %.
 //
 // Reference: the free oscillation of the frequency-domain equation is the zero ω* = ω_d − iσ
 // of det Z(ω), Z = C + C_ext − ω²(M + A(ω)) − iω(B(ω) + B_ext) (time factor e^{−iωt}; the

@@ -30,7 +30,8 @@ gtest_discover_tests(test_floating PROPERTIES LABELS validation FIXTURES_REQUIRE
 
 # The remaining "Done when" tests of issue 11 on the fixture's databases: free decay against
 # the frequency-domain natural periods, irregular seas against `abreast stats`, passivity and
-# energy, the pair's coupling against the 12×12 frequency-domain solution, and bad input.
+# energy, the pair's coupling against the 12×12 frequency-domain solution, bad input (the
+# built binary), and a run resumed from a copy of its data.
 foreach(t decay irregular energy coupling bad_input restart)
   add_executable(test_floating_${t} ${CMAKE_CURRENT_LIST_DIR}/test_floating_${t}.cpp)
   target_compile_options(test_floating_${t} PRIVATE ${ABREAST_WARNINGS})
