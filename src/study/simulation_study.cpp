@@ -104,7 +104,9 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   m.energy_initial = sim->kinetic_energy() + sim->potential_energy();
   m.energy_final = m.energy_initial;
   m.constraint_violation_max = sim->constraint_violation();
-  s.setup_time = seconds_since(t0);
+  // The floating bodies were set up when the scenario was read (kernels, state-space fit).
+  const double floating_setup = sc.floating ? sc.floating->report.setup_time_s : 0.0;
+  s.setup_time = seconds_since(t0) + floating_setup;
 
   const int total = static_cast<int>(std::min<long>(std::max(n_steps, 1L), options.progress_updates));
   int reported = 0;
@@ -153,6 +155,11 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   }
   if (progress && n_steps == 0) progress(total, total, "t = 0 s");
   m.n_records = static_cast<int>(record.time.size());
+  m.active_set_failures = sim->active_set_failures();
+  if (m.active_set_failures > 0)
+    s.warnings.push_back(fmt::format("the one-sided rows' active set had not settled after {} solves in {} of {} steps "
+                                     "(the last solve was kept)",
+                                     sc.options.max_active_set_iterations, m.active_set_failures, m.n_steps));
   m.step_time_mean = m.n_steps > 0 ? step_time_sum / static_cast<double>(m.n_steps) : 0.0;
   switch (s.termination) {
     case Termination::completed: s.message = fmt::format("{} steps to t = {:.6g} s", m.n_steps, m.duration); break;
@@ -162,7 +169,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
                               m.n_steps, n_steps, options.max_wall_time_s);
       break;
   }
-  s.total_time = seconds_since(t0);
+  s.total_time = seconds_since(t0) + floating_setup;
   s.peak_memory_mb = peak_memory_mb();
   return result;
 }

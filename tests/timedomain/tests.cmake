@@ -27,6 +27,15 @@ target_link_libraries(test_floating PRIVATE abreast_io abreast_timedomain GTest:
 add_dependencies(test_floating abreast)
 gtest_discover_tests(test_floating PROPERTIES LABELS validation FIXTURES_REQUIRED timedomain_databases
   DISCOVERY_TIMEOUT 60)
+abreast_test(test_floating_unit unit
+  ${CMAKE_CURRENT_LIST_DIR}/test_floating_unit.cpp
+  DEPS abreast_timedomain)
+# The README's floating example runs end to end (solve, then simulate) and writes the
+# floating-body variables.
+add_test(NAME Examples.FloatingBargeRuns
+  COMMAND ${CMAKE_COMMAND} -DABREAST=$<TARGET_FILE:abreast> -DEXAMPLES=${CMAKE_CURRENT_SOURCE_DIR}/examples
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/example_floating -P ${CMAKE_CURRENT_LIST_DIR}/run_floating_example.cmake)
+set_tests_properties(Examples.FloatingBargeRuns PROPERTIES LABELS validation)
 
 # The remaining "Done when" tests of issue 11 on the fixture's databases: free decay against
 # the frequency-domain natural periods, irregular seas against `abreast stats`, passivity and
