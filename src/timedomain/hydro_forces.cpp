@@ -56,7 +56,8 @@ RadiationForce::RadiationForce(std::string name, std::vector<int> bodies, std::u
 }
 
 RadiationForce::RadiationForce(const RadiationForce& o)
-    : Force(o), memory_(o.memory_->clone()), committed_(o.committed_), previous_(o.previous_), pending_(o.pending_), v_(o.v_), mu_(o.mu_) {}
+    : Force(o), memory_(o.memory_->clone()), committed_(o.committed_), previous_(o.previous_), pending_(o.pending_),
+      v_(o.v_), mu_(o.mu_) {}
 
 void RadiationForce::validate(int n_bodies) const {
   validate_moving_bodies(*this, n_bodies);
@@ -295,6 +296,15 @@ double HydrostaticForce::potential_energy(const mbd::ForceState& s) const {
 
 double HydrostaticForce::conservative_power(const mbd::ForceState& s) const {
   double p = LinearForce::conservative_power(s);
+  for (std::size_t i = 0; i < bodies().size(); ++i) p += buoyancy_[i].dot(s.velocity(bodies()[i]));
+  return p;
+}
+
+// LinearForce's is its own total power minus conservative_power(), which here includes the
+// buoyancy's (conservative, in the potential above): added back, so that only the linear
+// element's non-conservative part remains (none, as C has no damping).
+double HydrostaticForce::non_conservative_power(const mbd::ForceState& s) const {
+  double p = LinearForce::non_conservative_power(s);
   for (std::size_t i = 0; i < bodies().size(); ++i) p += buoyancy_[i].dot(s.velocity(bodies()[i]));
   return p;
 }
