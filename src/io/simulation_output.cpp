@@ -205,7 +205,7 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
     }
     if (kernels) {
       v_kt = var("kernel_time", {kt}, "s", "time of the retardation kernel samples");
-      v_k = var("retardation_kernel", {kt, hd_r, hd_i}, "N s-1 m-1 ...", "K(t) = (2/pi) int B(w) cos(wt) dw");
+      v_k = var("retardation_kernel", {kt, hd_r, hd_i}, "N m-1, N rad-1, N m m-1, N m rad-1", "K(t) = (2/pi) int B(w) cos(wt) dw");
     }
     if (rep) {
       nc.put_attribute(NetcdfFile::kGlobal, "added_mass_infinite_source",

@@ -87,6 +87,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
     m.radiation = timedomain::to_string(f.options.radiation);
     m.added_mass_infinite = r.added_mass_infinite_from_bem ? "bem" : "ogilvie";
     m.ogilvie_relative_spread = r.ogilvie_relative_spread;
+    m.added_mass_asymmetry = r.added_mass_asymmetry;
     m.ogilvie_relative_difference = r.database_has_infinite ? r.ogilvie_relative_difference : std::nan("");
     m.kernel_memory = r.kernels.memory;
     if (r.fit) {

@@ -83,6 +83,7 @@ std::string simulation_json(const SimulationSummary& m) {
     o.integer("n_floating_bodies", m.n_floating_bodies).text("radiation", m.radiation);
     o.text("added_mass_infinite", m.added_mass_infinite).number("ogilvie_relative_spread", m.ogilvie_relative_spread);
     o.number("ogilvie_relative_difference", m.ogilvie_relative_difference);
+    o.number("added_mass_asymmetry", m.added_mass_asymmetry);
     o.number("kernel_memory", m.kernel_memory).integer("state_space_states", m.state_space_states);
     o.number("state_space_max_error", m.state_space_max_error);
     o.number("state_space_passivity_margin", m.state_space_passivity_margin);

@@ -97,6 +97,7 @@ struct SimulationSummary {
   std::string added_mass_infinite;     ///< bem | ogilvie
   double ogilvie_relative_spread = 0.0;
   double ogilvie_relative_difference = 0.0;  ///< vs the database's A(∞); NaN without one
+  double added_mass_asymmetry = 0.0;         ///< ρ(M_s⁻¹ A_a) of the A∞ used
   double kernel_memory = 0.0;          ///< s
   int state_space_states = 0;
   double state_space_max_error = 0.0, state_space_passivity_margin = 0.0;

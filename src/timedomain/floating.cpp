@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include <Eigen/Cholesky>
+#include <Eigen/SVD>
 #include <fmt/format.h>
 
 #include "timedomain/convolution.hpp"
@@ -394,11 +395,15 @@ FloatingReport add_floating_bodies(const hydro::Database& db, const std::vector<
   const Eigen::MatrixXd antisymmetric = 0.5 * (rep.added_mass_infinite - rep.added_mass_infinite.transpose());
   block.matrix = 0.5 * (block.matrix + block.matrix.transpose()).eval();
   {
-    const Eigen::MatrixXd gain = Eigen::LLT<Eigen::MatrixXd>(block.matrix).solve(antisymmetric);
-    rep.added_mass_asymmetry = gain.cwiseAbs().rowwise().sum().maxCoeff();  // ‖M_s⁻¹ A_a‖_∞
+    // ρ(M_s⁻¹ A_a) = ‖L⁻¹ A_a L⁻ᵀ‖₂ (M_s = L Lᵀ; the similar matrix is antisymmetric, so normal):
+    // scale-free, unlike a norm of M_s⁻¹A_a, which mixes kg and kg·m².
+    const Eigen::LLT<Eigen::MatrixXd> llt(block.matrix);
+    const Eigen::MatrixXd Li = llt.matrixL().solve(Eigen::MatrixXd::Identity(block.matrix.rows(), block.matrix.cols()));
+    const Eigen::MatrixXd S = Li * antisymmetric * Li.transpose();
+    rep.added_mass_asymmetry = S.size() ? Eigen::JacobiSVD<Eigen::MatrixXd>(S).singularValues()(0) : 0.0;
   }
   if (rep.added_mass_asymmetry >= kMaxAsymmetryGain)
-    throw std::invalid_argument(fmt::format("A∞ is far from symmetric (‖M_s⁻¹ A_a‖ = {:.3g}, expected < {:g}): the BEM "
+    throw std::invalid_argument(fmt::format("A∞ is far from symmetric (ρ(M_s⁻¹ A_a) = {:.3g}, expected < {:g}): the BEM "
                                             "result is not reciprocal; refine the mesh",
                                             rep.added_mass_asymmetry, kMaxAsymmetryGain));
   model.mass_blocks.push_back(block);

@@ -106,9 +106,12 @@ const char* to_string(AddedMassInfinite a);
 /// Ogilvie's A∞ (spread over the band reported) reproduces A(ω) instead (docs/theory_timedomain.md §8).
 inline constexpr double kOgilvieConsistency = 0.02;
 
-/// The explicit antisymmetric added-mass force (hydro_forces.hpp) is stable while
-/// ‖M_s⁻¹ A_a‖ < 1; a BEM result this far from reciprocal is refused.
-inline constexpr double kMaxAsymmetryGain = 0.5;
+/// The explicit antisymmetric added-mass force (hydro_forces.hpp) feeds back the acceleration
+/// extrapolated from the last two steps: alone, M_s a_k = −A_a(2a_{k−1} − a_{k−2}) has the
+/// roots of λ² + 2μλ − μ = 0 for each eigenvalue μ = ±iρ of M_s⁻¹A_a, |λ| = 0.72 at ρ = 0.25
+/// and 1.01 at ρ = 0.4 (unstable). A BEM A∞ with ρ ≥ 0.25 is refused (measured: 0.017 on the
+/// test barge with 0.1 m panels, 0.0036 with 0.05 m; `added_mass_asymmetry` in the summary).
+inline constexpr double kMaxAsymmetryGain = 0.25;
 
 struct FloatingOptions {
   RadiationMethod radiation = RadiationMethod::convolution;
@@ -130,7 +133,7 @@ struct FloatingReport {
   double ogilvie_relative_spread = 0.0;      ///< of Ogilvie's A∞ over the band
   double ogilvie_relative_difference = 0.0;  ///< Ogilvie mean vs the BEM's A(∞) (when it has one)
   Eigen::MatrixXd added_mass_infinite;       ///< the A∞ used (n × n)
-  double added_mass_asymmetry = 0.0;         ///< ‖M_s⁻¹ A_a‖_∞ of its antisymmetric part
+  double added_mass_asymmetry = 0.0;         ///< ρ(M_s⁻¹ A_a): spectral radius of the antisymmetric part's gain
   RetardationKernels kernels;                ///< K(t) (empty with radiation none)
   std::optional<StateSpaceFit> fit;          ///< with state_space
   double band_lo = 0.0, band_hi = 0.0;       ///< rad/s: the database's finite band

@@ -82,13 +82,13 @@ struct KernelOptions {
 struct RetardationKernels {
   double time_step = 0.0;          ///< s
   double memory = 0.0;             ///< s, = (samples − 1)·time_step
-  std::vector<Eigen::MatrixXd> K;  ///< K(t_k), n × n each (N/(m·s), N/s, N·m/s ...)
+  std::vector<Eigen::MatrixXd> K;  ///< K(t_k), n × n each (B × rad/s: N/m, N/rad, N·m/m, N·m/rad)
   /// The tabulated band the kernels came from (copied: the fits and checks compare with it).
   std::vector<double> band_omega;
   std::vector<Eigen::MatrixXd> band_damping;
   Eigen::MatrixXd tail_exponent;   ///< p_ij of the power-law tail (NaN with TailModel::none)
   Eigen::MatrixXi tail_fitted;     ///< 1 where p_ij was fitted, 0 where p = 3 was assumed
-  /// (2/π)∫_Ω^∞ |B_ij| dω of the tail: its share of K_ij(0) (N/(m·s) ...); with
+  /// (2/π)∫_Ω^∞ |B_ij| dω of the tail: its share of K_ij(0) (N/m ...); with
   /// TailModel::none the error made by dropping it.
   Eigen::MatrixXd tail_weight;
   /// Bound of the error of K_ij(t) from the tail beyond Ω_end (power_law) — any t.
