@@ -4,9 +4,9 @@
 // memory (bench/two_ships.yaml: a 250 × 40 × 12 m and a 200 × 32 × 10 m box side by side, 5 m
 // gap, 854 hull panels, 1314 unknowns with the lids, 0.05-2.0 rad/s every 0.05 and ω = ∞,
 // heading 150°, mean drift, a damping lid on the gap), timed as BM_DatabaseSetup. A∞ is the
-// BEM's ω = ∞ result (added_mass_infinite: bem): on this coarse mesh Ogilvie's differs from it
-// by 13 % of the diagonal, so `auto` would take Ogilvie's, which add_floating_bodies then
-// refuses as too asymmetric (‖M_s⁻¹ A_a‖_∞ = 0.56 > 0.5; the BEM's: 0.19). The model is what `abreast simulate` builds
+// BEM's ω = ∞ result (added_mass_infinite: bem), as in the numbers of docs/performance.md; on
+// this coarse mesh Ogilvie's differs from it by 13 % of the diagonal, and `auto` takes Ogilvie's
+// (its asymmetry ρ(M_s⁻¹A_a) = 0.036, accepted). The model is what `abreast simulate` builds
 // (timedomain::add_floating_bodies): mass block M + A∞, hydrostatics, radiation memory,
 // JONSWAP excitation (Hs 3 m, Tp 10 s, γ 3.3; 200 components over the band), Newman's slow
 // drift, linear roll damping, and a linear mooring (surge, sway, yaw springs of 120 s natural

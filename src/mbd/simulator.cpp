@@ -543,15 +543,7 @@ void Simulator::step() {
       if (!changed) {
         // G M⁻¹Gᵀμ of the active rows, through the velocities it gives.
         dv_.setZero();
-        for (const Row& row : rows_) {
-          if (!row.active) continue;
-          const double mu = mu_[row.pos];
-          for (int t = 0; t < row.n_slots; ++t) {
-            const Group& g = groups_[static_cast<std::size_t>(row.slot_group[t])];
-            for (std::size_t i = 0; i < g.bodies.size(); ++i)
-              dv_.segment<6>(dof_address_[static_cast<std::size_t>(g.bodies[i])]) += mu * w_.segment<6>(row.slot_w[t] + static_cast<int>(6 * i));
-          }
-        }
+        add_row_velocities(dv_);
         for (Row& row : rows_) {
           if (row.active || (row.lo == -kInf && row.hi == kInf)) continue;
           const double gdv = dot_row(row.kin.j1, dv_, dof_address_, row.body[0]) + dot_row(row.kin.j2, dv_, dof_address_, row.body[1]);
@@ -598,19 +590,23 @@ void Simulator::step() {
   }
 }
 
-void Simulator::refine_prediction(double h) {
-  // Second pass: the curvature defect δ predicted with v⁺ of the first solve instead of
-  // v_k (the factorisation is reused; only the right-hand side changes).
-  vplus_ = vstar_;
+void Simulator::add_row_velocities(Eigen::VectorXd& v) const {
   for (const Row& row : rows_) {
     if (!row.active) continue;
     const double mu = mu_[row.pos];
     for (int t = 0; t < row.n_slots; ++t) {
       const Group& g = groups_[static_cast<std::size_t>(row.slot_group[t])];
       for (std::size_t i = 0; i < g.bodies.size(); ++i)
-        vplus_.segment<6>(dof_address_[static_cast<std::size_t>(g.bodies[i])]) += mu * w_.segment<6>(row.slot_w[t] + static_cast<int>(6 * i));
+        v.segment<6>(dof_address_[static_cast<std::size_t>(g.bodies[i])]) += mu * w_.segment<6>(row.slot_w[t] + static_cast<int>(6 * i));
     }
   }
+}
+
+void Simulator::refine_prediction(double h) {
+  // Second pass: the curvature defect δ predicted with v⁺ of the first solve instead of
+  // v_k (the factorisation is reused; only the right-hand side changes).
+  vplus_ = vstar_;
+  add_row_velocities(vplus_);
   for (std::size_t b = 0; b < data_.bodies.size(); ++b) {
     const auto i = static_cast<Eigen::Index>(dof_address_[b]);
     predicted_[b].position = data_.bodies[b].position + h * vplus_.segment<3>(i);

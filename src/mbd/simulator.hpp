@@ -186,6 +186,7 @@ class Simulator {
   void integrate(double h);
   void save_rows();
   void refine_prediction(double h);
+  void add_row_velocities(Eigen::VectorXd& v) const;  // v += M⁻¹Gᵀμ over the active rows
   const Pose& pose_of(const std::vector<Pose>& poses, int b) const;
   const Quat& quat_of(const std::vector<Quat>& quats, int b) const;
   ForceState current_state() const;  // at state_, poses in scratch_poses_

@@ -214,7 +214,7 @@ bool PhasorCache::update(double t) {
 
 WaveExcitationForce::WaveExcitationForce(std::string name, std::vector<int> bodies, std::vector<double> omega,
                                          Eigen::MatrixXcd H, double ramp)
-    : Force(std::move(name), std::move(bodies)), omega_(std::move(omega)), Hre_(H.real().transpose()),
+    : TimeLoad(std::move(name), std::move(bodies)), omega_(std::move(omega)), Hre_(H.real().transpose()),
       Him_(H.imag().transpose()), ramp_(ramp), phasors_(omega_) {
   F_.setZero(Hre_.rows());
 }
@@ -237,18 +237,20 @@ void WaveExcitationForce::evaluate(double t) const {
   cached_ = true;
 }
 
-void WaveExcitationForce::force(double t, Eigen::Ref<Eigen::VectorXd> out) const {
+// ---- time-only loads ----------------------------------------------------------------------
+
+void TimeLoad::force(double t, Eigen::Ref<Eigen::VectorXd> out) const {
   evaluate(t);
   out = F_;
 }
 
-void WaveExcitationForce::add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) {
+void TimeLoad::add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) {
   evaluate(s.time());
   scatter(bodies(), F_, f);
   magnitude_ = F_.norm();
 }
 
-double WaveExcitationForce::non_conservative_power(const mbd::ForceState& s) const {
+double TimeLoad::non_conservative_power(const mbd::ForceState& s) const {
   evaluate(s.time());
   double p = 0.0;
   for (std::size_t i = 0; i < bodies().size(); ++i) {
@@ -258,7 +260,7 @@ double WaveExcitationForce::non_conservative_power(const mbd::ForceState& s) con
   return p;
 }
 
-bool WaveExcitationForce::body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const {
+bool TimeLoad::body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const {
   force(s.time(), out);
   return true;
 }
@@ -375,7 +377,7 @@ bool ViscousDampingForce::body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen
 WaveDriftForce::WaveDriftForce(std::string name, std::vector<int> bodies,
                                std::vector<std::vector<hydro::WaveComponent>> components,
                                Eigen::MatrixXd drift, double ramp)
-    : Force(std::move(name), std::move(bodies)), components_(std::move(components)), drift_(std::move(drift)),
+    : TimeLoad(std::move(name), std::move(bodies)), components_(std::move(components)), drift_(std::move(drift)),
       ramp_(ramp) {
   F_.setZero(drift_.cols());
   X_.setZero(12), Y_.setZero(12);
@@ -446,31 +448,6 @@ void WaveDriftForce::evaluate(double t) const {
   cached_ = true;
 }
 
-void WaveDriftForce::force(double t, Eigen::Ref<Eigen::VectorXd> out) const {
-  evaluate(t);
-  out = F_;
-}
-
-void WaveDriftForce::add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) {
-  evaluate(s.time());
-  scatter(bodies(), F_, f);
-  magnitude_ = F_.norm();
-}
-
-double WaveDriftForce::non_conservative_power(const mbd::ForceState& s) const {
-  evaluate(s.time());
-  double p = 0.0;
-  for (std::size_t i = 0; i < bodies().size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(6 * i);
-    p += F_.segment<3>(k).dot(s.velocity(bodies()[i])) + F_.segment<3>(k + 3).dot(s.angular_velocity(bodies()[i]));
-  }
-  return p;
-}
-
-bool WaveDriftForce::body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const {
-  force(s.time(), out);
-  return true;
-}
 
 // ---- checkpoints (mbd::Force::save_state / load_state) -----------------------------------------
 // What setup() derives from the state at t = 0 (sizes, h) is recomputed by an element set up

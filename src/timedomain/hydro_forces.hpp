@@ -120,30 +120,41 @@ class PhasorCache {
   int rotations_ = 0;
 };
 
+/// A load that depends on time only (the wave sums): F(t) on the bodies' 6 DOFs, evaluated by
+/// the derived class into F_ (kept per t), applied, reported per body and as input power F·ẋ.
+class TimeLoad : public mbd::Force {
+ public:
+  using mbd::Force::Force;
+  void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
+  double non_conservative_power(const mbd::ForceState& s) const override;
+  bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
+  /// The force at time t (n entries), into out.
+  void force(double t, Eigen::Ref<Eigen::VectorXd> out) const;
+
+ protected:
+  TimeLoad(const TimeLoad&) = default;
+  virtual void evaluate(double t) const = 0;  ///< into F_
+  mutable Eigen::VectorXd F_;
+};
+
 /// ramp(t) Re Σ_i H_i e^{−iω_i t}: H (components × n) is the complex force per component
 /// (amplitude Â_i times F(ω_i) per unit amplitude). Power F·ẋ (input).
-class WaveExcitationForce final : public mbd::Force {
+class WaveExcitationForce final : public TimeLoad {
  public:
   WaveExcitationForce(std::string name, std::vector<int> bodies, std::vector<double> omega, Eigen::MatrixXcd H,
                       double ramp);
   std::unique_ptr<mbd::Force> clone() const override { return std::make_unique<WaveExcitationForce>(*this); }
   std::string type() const override { return "wave_excitation"; }
   void validate(int n_bodies) const override;
-  void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
-  double non_conservative_power(const mbd::ForceState& s) const override;
-  bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
-  /// The force at time t (n entries), into out.
-  void force(double t, Eigen::Ref<Eigen::VectorXd> out) const;
   void save_state(std::vector<double>& out) const override;
   void load_state(std::span<const double>& in) override;
 
  private:
-  void evaluate(double t) const;  // into F_ (cached per t)
+  void evaluate(double t) const override;  // into F_ (cached per t: F_ is the force at phasors_.time())
   std::vector<double> omega_;
   Eigen::MatrixXd Hre_, Him_;  // n × components
   double ramp_;
   mutable PhasorCache phasors_;
-  mutable Eigen::VectorXd F_;  // the force at phasors_.time()
   mutable bool cached_ = false;
 };
 
@@ -196,22 +207,18 @@ class ViscousDampingForce final : public mbd::Force {
 /// Σ_ij a_i a_j T_ij cos((ω_i − ω_j)t + φ_i − φ_j), T_ij = ½(sgn D_i + sgn D_j)√|D_i D_j|,
 /// which for one regular component is its mean drift a² D(ω). D (components × n): the mean
 /// drift per unit amplitude squared at each component. Power F·ẋ (input).
-class WaveDriftForce final : public mbd::Force {
+class WaveDriftForce final : public TimeLoad {
  public:
   WaveDriftForce(std::string name, std::vector<int> bodies, std::vector<std::vector<hydro::WaveComponent>> components,
                  Eigen::MatrixXd drift, double ramp);
   std::unique_ptr<mbd::Force> clone() const override { return std::make_unique<WaveDriftForce>(*this); }
   std::string type() const override { return "wave_drift"; }
   void validate(int n_bodies) const override;
-  void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
-  double non_conservative_power(const mbd::ForceState& s) const override;
-  bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
-  void force(double t, Eigen::Ref<Eigen::VectorXd> out) const;
   void save_state(std::vector<double>& out) const override;
   void load_state(std::span<const double>& in) override;
 
  private:
-  void evaluate(double t) const;  // into F_ (cached per t)
+  void evaluate(double t) const override;  // into F_ (cached per t)
   std::vector<std::vector<hydro::WaveComponent>> components_;  // per body
   Eigen::MatrixXd drift_;          // components × n
   double ramp_;
@@ -223,7 +230,7 @@ class WaveDriftForce final : public mbd::Force {
   std::vector<int> phasor_of_;                // per body: its entry of phasors_ (bodies with the same ω share one)
   mutable std::vector<PhasorCache> phasors_;
   mutable Eigen::ArrayXd zr_, zi_;
-  mutable Eigen::VectorXd F_, X_, Y_;
+  mutable Eigen::VectorXd X_, Y_;
   mutable double t_ = 0.0;
   mutable bool cached_ = false;
 };
