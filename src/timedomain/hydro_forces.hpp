@@ -68,7 +68,7 @@ class RadiationForce final : public mbd::Force {
 /// −A_a ẍ: the antisymmetric part A_a = (A∞ − A∞ᵀ)/2 of the A∞ a BEM gives (its
 /// reciprocity error; the mass block takes the symmetric part, as it must be SPD), with
 /// ẍ(t_k) ≈ (2v_k − 3v_{k−1} + v_{k−2})/h, the last two steps' accelerations extrapolated
-/// to t_k (explicit, second order; stable while ‖M_s⁻¹ A_a‖ is well below 1). Keeps the time domain's
+/// to t_k (explicit, second order; refused when ρ(M_s⁻¹ A_a) ≥ 0.25, floating.hpp). Keeps the time domain's
 /// A(ω) equal to the database's. Power −ẋ·A_a ẍ (non-conservative).
 class AntisymmetricAddedMassForce final : public mbd::Force {
  public:
