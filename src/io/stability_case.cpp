@@ -92,7 +92,7 @@ StabilityCase parse_stability_case(const std::string& text, const std::string& f
   const YamlReader y(text, file);
   StabilityCase c;
   c.file = file;
-  y.check_keys(y.root(), "the case", {"environment", "ships", "gz", "transfer"});
+  y.check_keys(y.root(), "the case", {"environment", "ships", "gz", "transfer", "curves_of_form"});
   if (const YAML::Node e = y.optional(y.root(), "environment"); e.IsDefined()) {
     y.check_keys(e, "environment", {"rho", "g"});
     c.rho = y.optional_double(e, "rho", "environment", c.rho);
@@ -168,6 +168,25 @@ StabilityCase parse_stability_case(const std::string& text, const std::string& f
     const double d = start + k * step;
     if (d > stop + 1e-9) break;
     c.heels.push_back(d * M_PI / 180);
+  }
+  // Curves of form of every ship at even-keel drafts.
+  if (const YAML::Node f = y.optional(y.root(), "curves_of_form"); f.IsDefined()) {
+    y.check_keys(f, "curves_of_form", {"start", "stop", "step"});
+    const double a = y.required_double(f, "start", "curves_of_form"), b = y.required_double(f, "stop", "curves_of_form"),
+                 h = y.required_double(f, "step", "curves_of_form");
+    if (!(a > 0 && b >= a && h > 0) || (b - a) / h > 10000)
+      throw InputError(y.where(f), fmt::format("curves_of_form start {} stop {} step {}", a, b, h),
+                       "0 < start ≤ stop, step > 0 (m), at most 10000 drafts");
+    for (int k = 0;; ++k) {
+      const double T = a + k * h;
+      if (T > b + 1e-9 * h) break;
+      c.form_drafts.push_back(T);
+    }
+    for (const auto& ship : c.ships)
+      if (c.form_drafts.back() >= ship.hull->hi().z())
+        throw InputError(y.where(f["stop"]), fmt::format("curves_of_form stop {} m is at or above the deck of '{}' ({} m)", b,
+                                                         ship.name, ship.hull->hi().z()),
+                         "drafts below every ship's depth");
   }
   // Transfer.
   if (const YAML::Node t = y.optional(y.root(), "transfer"); t.IsDefined()) {

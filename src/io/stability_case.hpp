@@ -31,6 +31,7 @@ struct StabilityCase {
   std::vector<double> heels;  ///< rad, ascending from 0
   bool free_trim = true;
   std::optional<StabilityTransferCase> transfer;
+  std::vector<double> form_drafts;  ///< m: `curves_of_form: {start, stop, step}` (empty: none)
 };
 
 StabilityCase parse_stability_case(const std::string& text, const std::string& file);

@@ -312,4 +312,35 @@ std::vector<double> gz_curve(const ClosedHull& hull, double volume, const Vec3& 
   return gz;
 }
 
+std::vector<FormPoint> curves_of_form(const ClosedHull& hull, const std::vector<double>& drafts, double rho) {
+  std::vector<FormPoint> out;
+  const double L = hull.hi().x() - hull.lo().x();
+  for (double T : drafts) {
+    if (!(T > hull.lo().z() && T < hull.hi().z()))
+      throw std::invalid_argument(fmt::format("hull '{}': draft {} m is outside the hull ({} to {} m)", hull.name(), T,
+                                              hull.lo().z(), hull.hi().z()));
+    const Immersed im = hull.immersed({T, 0, 0});
+    FormPoint p;
+    p.draft = T;
+    p.volume = im.volume;
+    p.displacement = rho * im.volume;
+    p.kb = im.center_of_buoyancy.z();
+    p.lcb = im.center_of_buoyancy.x();
+    p.bm = im.waterplane_ixx / im.volume;
+    p.bml = im.waterplane_iyy / im.volume;
+    p.km = p.kb + p.bm;
+    p.kml = p.kb + p.bml;
+    p.waterplane_area = im.waterplane_area;
+    p.lcf = im.waterplane_center.x();
+    p.tpc = rho * im.waterplane_area / 100.0;
+    p.mct = rho * im.waterplane_iyy / (100.0 * L);
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<double> cross_curve(const ClosedHull& hull, double volume, double x_g, const std::vector<double>& heels) {
+  return gz_curve(hull, volume, Vec3(x_g, 0.0, 0.0), heels);  // KG = 0: GZ is KN
+}
+
 }  // namespace abreast::stability

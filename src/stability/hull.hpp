@@ -107,6 +107,26 @@ Floating equilibrium(const ClosedHull& hull, double volume, const Vec3& center_o
 Floating at_heel(const ClosedHull& hull, double volume, const Vec3& center_of_gravity, double heel,
                  const Attitude& guess = {});
 
+/// Curves of form: the upright hydrostatics at one even-keel draft T (water density rho).
+struct FormPoint {
+  double draft = 0.0;          ///< m
+  double volume = 0.0;         ///< m³
+  double displacement = 0.0;   ///< kg, ρV
+  double kb = 0.0;             ///< m, centre of buoyancy above the origin
+  double lcb = 0.0;            ///< m, its x
+  double bm = 0.0, bml = 0.0;  ///< m, I_T/V and I_L/V (about the waterplane's centroid)
+  double km = 0.0, kml = 0.0;  ///< m, KB + BM, KB + BM_L
+  double waterplane_area = 0.0;  ///< m²
+  double lcf = 0.0;            ///< m, the waterplane's centroid x
+  double tpc = 0.0;            ///< kg per cm of immersion: ρ A_W / 100
+  double mct = 0.0;            ///< kg·m per cm of trim: ρ I_L / (100 L) (the usual ∇ GM_L ≈ ∇ BM_L form), L = the hull's length
+};
+std::vector<FormPoint> curves_of_form(const ClosedHull& hull, const std::vector<double>& drafts, double rho);
+
+/// Cross curves: KN(φ) = GZ(φ) + KG sin φ for the displacement volume V, G on the origin's
+/// vertical (x_G, 0, 0) — the lever of buoyancy about the keel point, free trim (m).
+std::vector<double> cross_curve(const ClosedHull& hull, double volume, double x_g, const std::vector<double>& heels);
+
 /// GZ(φ) with free trim at the given heels (rad), m (continuing each solve from the last).
 std::vector<double> gz_curve(const ClosedHull& hull, double volume, const Vec3& center_of_gravity,
                              const std::vector<double>& heels);

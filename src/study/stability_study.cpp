@@ -42,12 +42,28 @@ std::string ship_json(const ShipStability& s) {
   }
   c += "]";
   const double r2d = 180.0 / M_PI;
+  std::string form;
+  if (!s.curves_of_form.empty()) {
+    const auto column = [&](auto get) {
+      std::vector<double> v;
+      for (const auto& p : s.curves_of_form) v.push_back(get(p));
+      return numbers(v);
+    };
+    form = fmt::format(", \"curves_of_form\": {{\"draft\": {}, \"displacement\": {}, \"KB\": {}, \"LCB\": {}, \"BM\": {}, "
+                       "\"BML\": {}, \"KM\": {}, \"KML\": {}, \"waterplane_area\": {}, \"LCF\": {}, \"TPC\": {}, \"MCT\": {}}}",
+                       column([](const auto& p) { return p.draft; }), column([](const auto& p) { return p.displacement; }),
+                       column([](const auto& p) { return p.kb; }), column([](const auto& p) { return p.lcb; }),
+                       column([](const auto& p) { return p.bm; }), column([](const auto& p) { return p.bml; }),
+                       column([](const auto& p) { return p.km; }), column([](const auto& p) { return p.kml; }),
+                       column([](const auto& p) { return p.waterplane_area; }), column([](const auto& p) { return p.lcf; }),
+                       column([](const auto& p) { return p.tpc; }), column([](const auto& p) { return p.mct; }));
+  }
   return fmt::format("{{\"name\": {}, \"displacement\": {}, \"draft\": {}, \"heel_deg\": {}, \"trim_deg\": {}, \"KG\": {}, "
-                     "\"GM\": {}, \"GM_fluid\": {}, \"gz\": {{\"heel_deg\": {}, \"GZ\": {}}}, \"criteria\": {}}}",
+                     "\"GM\": {}, \"GM_fluid\": {}, \"gz\": {{\"heel_deg\": {}, \"GZ\": {}}}, \"criteria\": {}{}}}",
                      io::json_string(s.name), io::json_number(s.displacement), io::json_number(s.floating.attitude.draft),
                      io::json_number(s.floating.attitude.heel * r2d), io::json_number(s.floating.attitude.trim * r2d),
                      io::json_number(s.kg), io::json_number(s.gm.gm_solid), io::json_number(s.gm.gm_corrected),
-                     numbers(s.heels, r2d), numbers(s.gz), c);
+                     numbers(s.heels, r2d), numbers(s.gz), c, form);
 }
 
 }  // namespace
@@ -55,7 +71,10 @@ std::string ship_json(const ShipStability& s) {
 StabilityResult run_stability(const io::StabilityCase& c) {
   StabilityResult r;
   try {
-    for (const auto& s : c.ships) r.ships.push_back(judge(s.name, *s.hull, s.condition, c.rho, c.heels));
+    for (const auto& s : c.ships) {
+      r.ships.push_back(judge(s.name, *s.hull, s.condition, c.rho, c.heels));
+      if (!c.form_drafts.empty()) r.ships.back().curves_of_form = stability::curves_of_form(*s.hull, c.form_drafts, c.rho);
+    }
     if (c.transfer) {
       const auto& t = *c.transfer;
       const auto& s = t.schedule;

@@ -20,6 +20,7 @@ struct ShipStability {
   double kg = 0.0;            ///< m, upright
   std::vector<double> heels, gz;  ///< rad, m
   std::vector<stability::Criterion> criteria;
+  std::vector<stability::FormPoint> curves_of_form;  ///< at the case's form_drafts
 };
 
 struct StabilityResult {

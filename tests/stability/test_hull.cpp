@@ -163,6 +163,36 @@ TEST(StabilityHull, EquilibriumHeelsAndTrimsToTheWallSidedRoots) {
   }
 }
 
+// Curves of form of the box against their closed forms (Δ = ρLBT, KB = T/2, BM = B²/12T,
+// BM_L = L²/12T, TPC = ρLB/100, MCT = ρBL³/(12·100 L), LCB = LCF = 0), and its cross curve
+// KN(φ) = GZ(φ) + KG sin φ: the wall-sided formula with KG = 0.
+TEST(StabilityHull, BoxCurvesOfFormAndCrossCurves) {
+  const st::ClosedHull hull(st::make_closed_box(kL, kB, kD), "box");
+  const double rho = 1025.0;
+  const auto form = st::curves_of_form(hull, {0.5, 1.5, 2.5}, rho);
+  for (const auto& p : form) {
+    const double T = p.draft;
+    EXPECT_NEAR(p.displacement, rho * kL * kB * T, 1e-9 * rho * kL * kB * T);
+    EXPECT_NEAR(p.kb, T / 2, 1e-12);
+    EXPECT_NEAR(p.bm, kB * kB / (12 * T), 1e-12);
+    EXPECT_NEAR(p.bml, kL * kL / (12 * T), 1e-10);
+    EXPECT_NEAR(p.km, T / 2 + kB * kB / (12 * T), 1e-12);
+    EXPECT_NEAR(p.tpc, rho * kL * kB / 100, 1e-9);
+    EXPECT_NEAR(p.mct, rho * kB * kL * kL * kL / 12 / (100 * kL), 1e-6);
+    EXPECT_NEAR(p.lcb, 0.0, 1e-12);
+    EXPECT_NEAR(p.lcf, 0.0, 1e-12);
+  }
+  const double V = kL * kB * kT, bm = kB * kB / (12 * kT);
+  std::vector<double> heels;
+  for (int d = 0; d <= 35; d += 5) heels.push_back(d * M_PI / 180);
+  const auto kn = st::cross_curve(hull, V, 0.0, heels);
+  for (std::size_t i = 0; i < heels.size(); ++i) {
+    const double phi = heels[i];
+    EXPECT_NEAR(kn[i], std::sin(phi) * (kT / 2 + bm + 0.5 * bm * std::tan(phi) * std::tan(phi)), kRoundOff) << phi;
+  }
+  EXPECT_THROW(st::curves_of_form(hull, {kD + 1}, rho), std::invalid_argument);
+}
+
 TEST(StabilityHull, BadHullsAndSinkingLoadsAreRefused) {
   auto open = st::make_closed_box(kL, kB, kD);
   std::vector<abreast::mesh::Face> faces(open.faces().begin(), open.faces().end() - 1);  // one panel missing

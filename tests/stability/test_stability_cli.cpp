@@ -1,6 +1,7 @@
 // `abreast stability CASE.yaml --json` (src/cli/stability.cpp, study/stability_study.*): a box
 // ship without tanks floats at T = m/(ρLB) with GM = T/2 + B²/(12T) − KG (closed form, to
-// 1e-9 m), the JSON carries the keys of docs/design/INTERFACES.md, a transfer conserves mass;
+// 1e-9 m), its curves of form have TPC = ρLB/100 and KB = T/2, the JSON carries the keys of
+// docs/design/INTERFACES.md, a transfer conserves mass;
 // bad input (a fill outside 0-100 %, a tank outside the hull, a condition that sinks the ship,
 // an unknown key) is one line naming file, line and key, exit 2.
 #include <gtest/gtest.h>
@@ -48,10 +49,17 @@ std::string write(const ScratchDir& d, const std::string& text) {
 TEST(StabilityCli, BoxShipFloatsAtTheClosedFormDraftAndGM) {
   ScratchDir d("stability_cli");
   // The transfer's receiver takes no tank here: use a case without the transfer.
-  std::string text = kCase.substr(0, kCase.find("transfer:"));
+  std::string text = kCase.substr(0, kCase.find("transfer:")) + "curves_of_form: {start: 2.0, stop: 6.0, step: 2.0}\n";
   const auto r = run_abreast(write(d, text) + " --json", d.path);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const double T = 1.025e7 / (1025.0 * 100.0 * 20.0), gm = T / 2 + 400.0 / (12 * T) - 4.0;
+  // Curves of form of the box barge: TPC = ρLB/100 at every draft, KB = T/2.
+  const std::size_t tpc = r.out.find("\"TPC\": [");
+  ASSERT_NE(tpc, std::string::npos) << r.out.substr(0, 400);
+  EXPECT_NEAR(std::stod(r.out.substr(tpc + 8)), 1025.0 * 100.0 * 20.0 / 100.0, 1e-6);
+  const std::size_t kb = r.out.find("\"KB\": [");
+  ASSERT_NE(kb, std::string::npos);
+  EXPECT_NEAR(std::stod(r.out.substr(kb + 7)), 1.0, 1e-12) << "KB = T/2 at T = 2 m";
   EXPECT_NEAR(number_after(r.out, "draft"), T, 1e-9);
   EXPECT_NEAR(number_after(r.out, "GM"), gm, 1e-9);
   EXPECT_NEAR(number_after(r.out, "GM_fluid"), gm, 1e-9) << "no tanks, no free surface";
