@@ -117,7 +117,7 @@ Built build(td::RadiationMethod method, bool waves_on, bool drift) {
     so.depth = db.water_depth;
     so.g = db.g;
     sea = td::Sea{waves::WaveComponents::from_spectrum(spectrum(), {lo, hi}, kComponents, db.headings.at(0), 1, so),
-                  20.0, true, {}};
+                  20.0, {}};
   }
   td::FloatingOptions o;
   o.radiation = method;

@@ -210,7 +210,7 @@ void finish_floating(const YamlReader& y, FloatingScenario& f, Scenario& s) {
     y.expect_map(w, ctx);
     const std::string type = y.required_string(w, "type", ctx);
     const double beta = y.required_double(w, "heading_deg", ctx) * std::numbers::pi / 180.0;
-    timedomain::Sea sea{waves::WaveComponents({}, 0.0), 0.0, false, {}};
+    timedomain::Sea sea{waves::WaveComponents({}, 0.0), 0.0, {}};
     if (type == "regular") {
       y.check_keys(w, ctx, {"type", "amplitude", "omega", "heading_deg", "phase_deg", "ramp"});
       const double a = y.required_double(w, "amplitude", ctx), om = y.required_double(w, "omega", ctx);
@@ -272,7 +272,6 @@ void finish_floating(const YamlReader& y, FloatingScenario& f, Scenario& s) {
         sea.components = waves::WaveComponents::from_spectrum(*f.spectrum, {lo, hi}, static_cast<int>(nc), beta,
                                                               static_cast<std::uint64_t>(seed), so);
       }
-      sea.irregular = true;
     } else {
       throw InputError(y.where(w["type"]), "unknown wave type '" + type + "' in waves", "regular or irregular");
     }

@@ -29,6 +29,17 @@ void Force::validate(int n_bodies) const {
   }
 }
 
+void Force::validate_distinct_moving_bodies(int n_bodies) const {
+  Force::validate(n_bodies);
+  const auto& b = bodies();
+  if (b.empty()) throw std::invalid_argument(fmt::format("force '{}': needs at least one body", name()));
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b[i] < 0) throw std::invalid_argument(fmt::format("force '{}': the ground has no DOFs", name()));
+    for (std::size_t k = 0; k < i; ++k)
+      if (b[k] == b[i]) throw std::invalid_argument(fmt::format("force '{}': a body is listed twice", name()));
+  }
+}
+
 void Force::take_state(std::span<const double>& in, double* p, std::size_t n) const {
   if (in.size() < n)
     throw std::invalid_argument(

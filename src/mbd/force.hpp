@@ -73,6 +73,16 @@ class ForceState {
   const Vec3& angular_velocity(int b) const {
     return b < 0 ? zero() : (*bodies_)[static_cast<std::size_t>(b)].angular_velocity;
   }
+  /// [COG velocity; angular velocity] of body b (global; zero for the ground).
+  Vec6 generalized_velocity(int b) const {
+    Vec6 v;
+    v << velocity(b), angular_velocity(b);
+    return v;
+  }
+  /// The generalized velocities of `bodies`, 6 entries each in their order, into v.
+  void generalized_velocities(const std::vector<int>& bodies, Eigen::Ref<Eigen::VectorXd> v) const {
+    for (std::size_t i = 0; i < bodies.size(); ++i) v.segment<6>(static_cast<Eigen::Index>(6 * i)) = generalized_velocity(bodies[i]);
+  }
   /// The anchor in its body's axes (relative to the COG), from this state's pose.
   Vec3 in_body_axes(const Anchor& a) const {
     if (a.body_axes) return a.point;
@@ -117,6 +127,10 @@ class GeneralizedForce {
   void add(int b, const Vec6& w) {
     if (b >= 0) f_->segment<6>(adr(b)) += w;
   }
+  /// F (6 entries per body, in the order of `bodies`) on those bodies.
+  void add(const std::vector<int>& bodies, const Eigen::VectorXd& F) {
+    for (std::size_t i = 0; i < bodies.size(); ++i) add(bodies[i], F.segment<6>(static_cast<Eigen::Index>(6 * i)));
+  }
 
  private:
   int adr(int b) const { return (*adr_)[static_cast<std::size_t>(b)]; }
@@ -150,6 +164,9 @@ class Force {
   /// Checks the element against a model of n_bodies bodies. @throws std::invalid_argument
   /// naming the element. The default checks the body indices and that they differ.
   virtual void validate(int n_bodies) const;
+  /// validate() plus: at least one body, none the ground, none twice (elements over the
+  /// bodies' DOFs: linear, hydrodynamic). @throws std::invalid_argument naming the element.
+  void validate_distinct_moving_bodies(int n_bodies) const;
   /// Called once with the state at t = 0 and the time step h (s): anchors to body axes, own
   /// state and scratch sized here.
   virtual void setup(const ForceState& /*s0*/, double /*h*/) {}

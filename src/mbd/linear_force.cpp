@@ -29,15 +29,8 @@ LinearForce::LinearForce(std::string name, std::vector<int> bodies, Eigen::Matri
 }
 
 void LinearForce::validate(int n_bodies) const {
-  Force::validate(n_bodies);
-  const auto& b = bodies();
-  if (b.empty()) throw std::invalid_argument(fmt::format("force '{}': needs at least one body", name()));
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    if (b[i] < 0) throw std::invalid_argument(fmt::format("force '{}': the ground has no DOFs", name()));
-    for (std::size_t k = 0; k < i; ++k)
-      if (b[k] == b[i]) throw std::invalid_argument(fmt::format("force '{}': a body is listed twice", name()));
-  }
-  const auto n = static_cast<Eigen::Index>(6 * b.size());
+  validate_distinct_moving_bodies(n_bodies);
+  const auto n = static_cast<Eigen::Index>(6 * bodies().size());
   if (K_.rows() != n || K_.cols() != n || D_.rows() != n || D_.cols() != n)
     throw std::invalid_argument(fmt::format("force '{}': stiffness and damping must be {}×{}", name(), n, n));
   if (!K_.allFinite() || !D_.allFinite())
@@ -68,23 +61,18 @@ void LinearForce::displacement(const ForceState& s, Eigen::VectorXd& dx) const {
   }
 }
 
-void LinearForce::velocity(const ForceState& s, Eigen::VectorXd& v) const {
-  const auto& b = bodies();
-  for (std::size_t i = 0; i < b.size(); ++i) {
-    const auto k = static_cast<Eigen::Index>(6 * i);
-    v.segment<3>(k) = s.velocity(b[i]);
-    v.segment<3>(k + 3) = s.angular_velocity(b[i]);
-  }
+void LinearForce::add_forces(const ForceState& s, GeneralizedForce& f) {
+  LinearForce::body_forces(s, F_);  // not the virtual one (see non_conservative_power)
+  magnitude_ = F_.norm();
+  f.add(bodies(), F_);
 }
 
-void LinearForce::add_forces(const ForceState& s, GeneralizedForce& f) {
+bool LinearForce::body_forces(const ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const {
   displacement(s, dx_);
-  velocity(s, v_);
-  F_.noalias() = -K_ * dx_;
-  F_.noalias() -= D_ * v_;
-  magnitude_ = F_.norm();
-  const auto& b = bodies();
-  for (std::size_t i = 0; i < b.size(); ++i) f.add(b[i], F_.segment<6>(static_cast<Eigen::Index>(6 * i)));
+  s.generalized_velocities(bodies(), v_);
+  out.noalias() = -K_ * dx_;
+  out.noalias() -= D_ * v_;
+  return true;
 }
 
 double LinearForce::potential_energy(const ForceState& s) const {
@@ -95,7 +83,7 @@ double LinearForce::potential_energy(const ForceState& s) const {
 
 double LinearForce::conservative_power(const ForceState& s) const {
   displacement(s, dx_);
-  velocity(s, v_);
+  s.generalized_velocities(bodies(), v_);
   for (std::size_t i = 0; i < bodies().size(); ++i) {
     const auto k = static_cast<Eigen::Index>(6 * i);
     v_.segment<3>(k + 3) = rotation_vector_rate(dx_.segment<3>(k + 3), v_.segment<3>(k + 3));
@@ -104,13 +92,13 @@ double LinearForce::conservative_power(const ForceState& s) const {
   return -F_.dot(v_);
 }
 
+// Its own conservative part (not the virtual one: a derived element that adds loads, the
+// hydrostatic element's buoyancy, books their power itself).
 double LinearForce::non_conservative_power(const ForceState& s) const {
-  displacement(s, dx_);
-  velocity(s, v_);
-  F_.noalias() = -K_ * dx_;
-  F_.noalias() -= D_ * v_;
+  LinearForce::body_forces(s, F_);  // not the virtual one (see non_conservative_power)
+  s.generalized_velocities(bodies(), v_);
   const double total = F_.dot(v_);
-  return total - conservative_power(s);
+  return total - LinearForce::conservative_power(s);
 }
 
 }  // namespace abreast::mbd

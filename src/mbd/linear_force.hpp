@@ -40,12 +40,17 @@ class LinearForce : public Force {
   double potential_energy(const ForceState& s) const override;
   double conservative_power(const ForceState& s) const override;
   double non_conservative_power(const ForceState& s) const override;
+  /// −K Δx − D ẋ at state s (6 per body, the bodies' order).
+  bool body_forces(const ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
 
   /// Δx at state s (6N), into dx (sized at set-up; no allocation).
   void displacement(const ForceState& s, Eigen::VectorXd& dx) const;
 
+ protected:
+  /// COG of each body at set-up (global, m).
+  const std::vector<Vec3>& initial_positions() const { return c0_; }
+
  private:
-  void velocity(const ForceState& s, Eigen::VectorXd& v) const;
   Eigen::MatrixXd K_, D_, Ks_;
   std::vector<Vec3> c0_;
   std::vector<Mat3> R0_;

@@ -207,7 +207,7 @@ DirectionalWeights cos2s_directions(double mean_heading, const Spreading& sp) {
 Sea short_crested(const waves::Spectrum& spectrum, waves::FrequencyBand band, int n, double mean_heading,
                   std::uint64_t seed, const Spreading& sp, const waves::SynthesisOptions& options, double ramp) {
   const DirectionalWeights dw = cos2s_directions(mean_heading, sp);
-  Sea sea{waves::WaveComponents({}, mean_heading), ramp, true, {}};
+  Sea sea{waves::WaveComponents({}, mean_heading), ramp, {}};
   for (std::size_t j = 0; j < dw.heading.size(); ++j) {
     const waves::WaveComponents full =
         waves::WaveComponents::from_spectrum(spectrum, band, n, dw.heading[j], seed + j, options);

@@ -66,7 +66,6 @@ struct FloatingBody {
 struct Sea {
   waves::WaveComponents components;
   double ramp = 0.0;       ///< s, ≥ 0
-  bool irregular = false;  ///< an irregular sea (for reporting)
   std::vector<waves::WaveComponents> more_directions;
   /// η(x, y, t) of all directions, without the ramp, m.
   double elevation(double x, double y, double t) const;

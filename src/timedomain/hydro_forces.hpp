@@ -57,12 +57,11 @@ class RadiationForce final : public mbd::Force {
   const RadiationMemory& memory() const { return *memory_; }
 
  private:
-  void gather(const mbd::ForceState& s, Eigen::VectorXd& v) const;
   std::unique_ptr<RadiationMemory> memory_;
   Eigen::VectorXd committed_;     // ẋ(t_k) kept by add_forces for advance
   Eigen::VectorXd previous_;      // v_{k−1}
   bool pending_ = false;
-  mutable Eigen::VectorXd v_, mu_;  // scratch
+  mutable Eigen::VectorXd v_, vt_, mu_;  // scratch: v, v(t_k), the force
 };
 
 /// −A_a ẍ: the antisymmetric part A_a = (A∞ − A∞ᵀ)/2 of the A∞ a BEM gives (its
@@ -159,24 +158,21 @@ class WaveExcitationForce final : public TimeLoad {
 };
 
 /// −C Δx − m·gravity per body (floating.hpp): LinearForce with the buoyancy at rest. Its
-/// potential adds −F₀·(c − c₀) of the constant part.
+/// potential adds −F₀·(c − c₀) of the constant part and its conservative power F₀·v; the
+/// non-conservative power is LinearForce's (none: C has no damping).
 class HydrostaticForce final : public mbd::LinearForce {
  public:
   /// buoyancy: per body the constant force at the COG (N, global), −m·gravity.
   HydrostaticForce(std::string name, std::vector<int> bodies, Eigen::MatrixXd stiffness, std::vector<mbd::Vec3> buoyancy);
   std::unique_ptr<mbd::Force> clone() const override { return std::make_unique<HydrostaticForce>(*this); }
   std::string type() const override { return "hydrostatic"; }
-  void setup(const mbd::ForceState& s0, double h) override;
   void add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& f) override;
   double potential_energy(const mbd::ForceState& s) const override;
   double conservative_power(const mbd::ForceState& s) const override;
-  double non_conservative_power(const mbd::ForceState& s) const override;
   bool body_forces(const mbd::ForceState& s, Eigen::Ref<Eigen::VectorXd> out) const override;
 
  private:
-  Eigen::MatrixXd C_;
-  std::vector<mbd::Vec3> buoyancy_, c0_;
-  mutable Eigen::VectorXd dx_;
+  std::vector<mbd::Vec3> buoyancy_;
 };
 
 /// −D_l ẋ − D_q (|ẋ| ∘ ẋ) per body (6 × 6 each). Power F·ẋ (≤ 0 for positive semi-definite

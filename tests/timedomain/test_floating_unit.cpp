@@ -217,7 +217,7 @@ TEST(FloatingSetup, DriftIsASquaredTimesDAndNewmanInIrregularSeas) {
   // Regular wave of 0.5 m at 1.1 rad/s, heading 90° (drift table ×2 there): F_j = A² D_j.
   {
     abreast::mbd::Model m = model_with_body(d);
-    td::Sea sea{abreast::waves::WaveComponents({{1.1, 0.0, 0.5, 0.3, 0.0}}, std::numbers::pi / 2), 0.0, false, {}};
+    td::Sea sea{abreast::waves::WaveComponents({{1.1, 0.0, 0.5, 0.3, 0.0}}, std::numbers::pi / 2), 0.0, {}};
     const td::FloatingReport r = td::add_floating_bodies(d, {floating()}, sea, nullptr, {}, 0.01, m);
     ASSERT_TRUE(r.drift_used);
     std::shared_ptr<const abreast::mbd::Force> drift;
@@ -235,7 +235,7 @@ TEST(FloatingSetup, DriftIsASquaredTimesDAndNewmanInIrregularSeas) {
   {
     abreast::mbd::Model m = model_with_body(d);
     const abreast::waves::Jonswap s(2.0, 6.0);
-    td::Sea sea{abreast::waves::WaveComponents::from_spectrum(s, {0.3, 3.9}, 50, 0.0, 7), 0.0, true, {}};
+    td::Sea sea{abreast::waves::WaveComponents::from_spectrum(s, {0.3, 3.9}, 50, 0.0, 7), 0.0, {}};
     td::add_floating_bodies(d, {floating()}, sea, &s, {}, 0.01, m);
     std::shared_ptr<const abreast::mbd::Force> drift;
     for (const auto& e : m.elements)
@@ -354,7 +354,7 @@ TEST(FloatingSetup, BadInputIsRefusedWithAReason) {
   };
   {
     abreast::mbd::Model m = model_with_body(d);
-    td::Sea sea{abreast::waves::WaveComponents({{3.9, 0.0, 0.5, 0.0, 0.0}}, 0.0), 0.0, false, {}};
+    td::Sea sea{abreast::waves::WaveComponents({{3.9, 0.0, 0.5, 0.0, 0.0}}, 0.0), 0.0, {}};
     const std::string e = message([&] { td::add_floating_bodies(d, {floating()}, sea, nullptr, {}, 0.2, m); });
     EXPECT_NE(e.find("time step 0.2 s is too long for the highest wave component"), std::string::npos) << e;
   }
