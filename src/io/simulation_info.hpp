@@ -3,7 +3,7 @@
 // no `omega`: a results file of `abreast solve` has `omega`), its bodies, whether it has the
 // floating-body output (`motion`), and the DOF names of its retardation kernels
 // (`retardation_kernel` (kernel_time, radiating_dof, influenced_dof), names in `radiating_dof`).
-// Depends on: NetCDF (C API), core (InputError).
+// Depends on: io/netcdf_file (NetcdfReader), core (InputError).
 #pragma once
 
 #include <filesystem>
