@@ -85,18 +85,20 @@ abreast_module(mbd DEPS abreast_core)
 abreast_module(timedomain DEPS abreast_core abreast_mbd abreast_waves abreast_hydro)
 # Mooring lines (src/mooring, issue 12): ANCF cable elements in the SPOOK step, the catenary.
 abreast_module(mooring DEPS abreast_core abreast_mbd)
-abreast_module(io DEPS abreast_mesh abreast_hydrostatics abreast_stability abreast_mbd abreast_bem abreast_hydro abreast_timedomain abreast_mooring
+# Post-processing (src/post, issue 14): statistics, extremes, rainflow and fatigue; physics-free.
+abreast_module(post DEPS abreast_core)
+abreast_module(io DEPS abreast_post abreast_mesh abreast_hydrostatics abreast_stability abreast_mbd abreast_bem abreast_hydro abreast_timedomain abreast_mooring
   yaml-cpp PkgConfig::NETCDF)
 # Studies (a frequency sweep, a simulation) as library calls: the CLI and the Python module
 # parse, call and print (docs/architecture.md).
-abreast_module(study DEPS abreast_io abreast_bem abreast_hydro abreast_mbd abreast_waves abreast_timedomain abreast_stability)
+abreast_module(study DEPS abreast_post abreast_io abreast_bem abreast_hydro abreast_mbd abreast_waves abreast_timedomain abreast_stability)
 # The public API (include/abreast/*.hpp, docs/library.md): value types converted to and
 # from the internal ones, calls into the modules and the studies.
 abreast_module(api DEPS abreast_study abreast_io abreast_hydro abreast_waves abreast_mbd)
 
 # Every module but the CLI, for the command and the tests; cmake/install.cmake combines
 # their objects into the installed libabreast.a.
-set(ABREAST_LIBRARY_MODULES core mesh hydrostatics stability green waves bem hydro mbd timedomain mooring io study api)
+set(ABREAST_LIBRARY_MODULES core mesh hydrostatics stability green waves bem hydro mbd timedomain mooring post io study api)
 add_library(abreast_lib INTERFACE)
 foreach(m ${ABREAST_LIBRARY_MODULES})
   target_link_libraries(abreast_lib INTERFACE abreast_${m})

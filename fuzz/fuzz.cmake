@@ -19,6 +19,7 @@ if(ABREAST_FUZZ)
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_yaml.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_floating.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_mooring.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_fatigue.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/loading_yaml.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/stability_case.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/yaml_util.cpp
@@ -27,7 +28,7 @@ if(ABREAST_FUZZ)
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/netcdf_file.cpp)
   target_include_directories(abreast_fuzz_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_options(abreast_fuzz_io PRIVATE ${ABREAST_WARNINGS})
-  target_link_libraries(abreast_fuzz_io PUBLIC abreast_mbd abreast_mooring abreast_timedomain abreast_stability abreast_mesh
+  target_link_libraries(abreast_fuzz_io PUBLIC abreast_post abreast_mbd abreast_mooring abreast_timedomain abreast_stability abreast_mesh
     abreast_waves abreast_core yaml-cpp PkgConfig::NETCDF
     Eigen3::Eigen fmt::fmt)
   set(_fuzz_lib_mesh abreast_mesh)

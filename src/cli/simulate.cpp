@@ -21,6 +21,7 @@
 #include "io/line_vtk.hpp"
 #include "io/scenario_yaml.hpp"
 #include "io/simulation_output.hpp"
+#include "study/run_answers.hpp"
 #include "study/simulation_study.hpp"
 
 namespace abreast::cli {
@@ -47,7 +48,7 @@ void run(const Args& a) {
   progress.finish();
   if (!a.quiet)
     for (const auto& w : r.summary.warnings) std::cerr << "abreast: warning: " << w << "\n";
-  const io::OutputAttributes attributes = study::output_attributes(a.scenario, r.summary);
+  const io::OutputAttributes attributes = study::output_attributes(a.scenario, r);
   io::write_simulation(out, r.record, attributes);
   if (!a.vtk.empty()) io::write_line_vtk(a.vtk, r.record);
   if (!a.quiet) {
@@ -56,6 +57,7 @@ void run(const Args& a) {
                              study::to_string(r.summary.termination), r.summary.message, m.constraint_violation_max,
                              m.energy_drift_max, r.summary.total_time);
     std::cerr << fmt::format("simulate: wrote {} ({} records)\n", out.string(), r.record.time.size());
+    if (!r.answers.empty()) std::cerr << "simulate: " << study::answers_table(r.answers);
     if (!a.vtk.empty())
       std::cerr << fmt::format("simulate: wrote {} VTK files of the lines and lines.vtk.series to {}\n",
                                r.record.time.size(), a.vtk);

@@ -94,7 +94,7 @@ std::map<std::string, mooring::LineType> line_types(const YamlReader& y, double 
     const YAML::Node n = list[i];
     const std::string ctx = item("line_types", i);
     y.check_keys(n, ctx, {"name", "diameter", "mass_per_length", "EA", "EI", "Cd", "Ca", "Cd_axial", "Ca_axial", "mbl",
-                          "damping_time"});
+                          "damping_time", "fatigue"});  // fatigue: io/scenario_fatigue.hpp
     mooring::LineType t;
     t.name = y.required_string(n, "name", ctx);
     if (types.count(t.name))

@@ -315,6 +315,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   // Mooring lines last: they are set up at the bodies' initial state (io/scenario_mooring.hpp).
   if (has_lines(y)) s.mooring = parse_mooring(y, line_water(y, floating.get(), s.model), s);
   else refuse_line_keys(y);
+  s.fatigue = parse_fatigue(y);  // io/scenario_fatigue.hpp
   try {
     s.model.validate();
   } catch (const std::invalid_argument& e) {

@@ -13,6 +13,7 @@
 #include "hydro/database.hpp"
 #include "mbd/model.hpp"
 #include "mbd/simulator.hpp"
+#include "io/scenario_fatigue.hpp"
 #include "mooring/line.hpp"
 #include "timedomain/floating.hpp"
 #include "waves/spectrum.hpp"
@@ -70,6 +71,8 @@ struct Scenario {
   std::shared_ptr<const FloatingScenario> floating;
   /// Present when the scenario has `lines` (mooring lines; their elements are in model.elements).
   std::shared_ptr<const MooringScenario> mooring;
+  /// Fatigue inputs of the lines and hawsers (io/scenario_fatigue.hpp; study/run_answers.hpp).
+  std::vector<FatigueSpec> fatigue;
 };
 
 /// Parses scenario text; `file` names it in messages.

@@ -401,6 +401,7 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       nc.put(v_kt, tk);
       nc.put(v_k, kv);
     }
+    write_run_answers(nc, attr.answers);  // io/run_answers_output.hpp
   });
 }
 

@@ -31,6 +31,7 @@
 
 #include <Eigen/Core>
 
+#include "io/run_answers_output.hpp"
 #include "mbd/simulator.hpp"
 #include "mooring/line.hpp"
 #include "timedomain/floating.hpp"
@@ -109,6 +110,8 @@ struct OutputAttributes {
   double constraint_violation_max = 0.0; ///< m or rad, over every step
   double energy_drift_max = 0.0;         ///< J, max |E − E(0)| over every step
   std::vector<std::string> warnings;
+  /// Statistics and fatigue of the run (study/run_answers.hpp), written when not empty.
+  RunAnswers answers;
 };
 
 /// Writes the record atomically. @throws std::runtime_error on a NetCDF failure.

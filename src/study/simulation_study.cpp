@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "io/checkpoint.hpp"
 #include "mbd/simulator.hpp"
+#include "study/run_answers.hpp"
 
 namespace abreast::study {
 namespace {
@@ -64,7 +65,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   } catch (const std::invalid_argument& e) {
     throw InputError(sc.file, e.what(), "a consistent scenario");
   }
-  SimulationResult result{io::SimulationRecord(sc.model), {}};
+  SimulationResult result{io::SimulationRecord(sc.model), {}, {}};
   Summary& s = result.summary;
   SimulationSummary& m = s.simulation;
   s.study = "simulation";
@@ -288,6 +289,8 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
                               m.n_steps, n_steps, options.max_wall_time_s);
       break;
   }
+  result.answers = run_answers(sc, record);  // study/run_answers.hpp
+  s.answers_json = io::run_answers_json(result.answers);
   s.total_time = seconds_since(t0) + floating_setup;
   s.peak_memory_mb = peak_memory_mb();
   return result;
@@ -303,6 +306,12 @@ io::OutputAttributes output_attributes(const std::string& scenario_file, const S
   a.constraint_violation_max = s.simulation.constraint_violation_max;
   a.energy_drift_max = s.simulation.energy_drift_max;
   a.warnings = s.warnings;
+  return a;
+}
+
+io::OutputAttributes output_attributes(const std::string& scenario_file, const SimulationResult& r) {
+  io::OutputAttributes a = output_attributes(scenario_file, r.summary);
+  a.answers = r.answers;
   return a;
 }
 

@@ -51,6 +51,8 @@ struct SimulationOptions {
 struct SimulationResult {
   io::SimulationRecord record;
   Summary summary;
+  /// Statistics and fatigue of the run (study/run_answers.hpp); also summary.answers_json.
+  io::RunAnswers answers;
 };
 
 /// Runs scenario `s` (io::read_scenario). Throws abreast::InputError for a model the
@@ -64,5 +66,7 @@ SimulationResult run_simulation(const io::Scenario& s, const SimulationOptions& 
 /// The output file's attributes for a run of scenario file `scenario_file` with summary
 /// `s` (time step, summary JSON, flat summary attributes, warnings), for io::write_simulation.
 io::OutputAttributes output_attributes(const std::string& scenario_file, const Summary& s);
+/// The same with the run's answers (written into the file).
+io::OutputAttributes output_attributes(const std::string& scenario_file, const SimulationResult& r);
 
 }  // namespace abreast::study

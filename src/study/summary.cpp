@@ -111,6 +111,7 @@ std::string Summary::to_json() const {
   o.number("setup_time", setup_time).number("total_time", total_time).number("peak_memory_mb", peak_memory_mb);
   if (study == "frequency") o.raw("frequency", frequency_json(frequency));
   if (study == "simulation") o.raw("simulation", simulation_json(simulation));
+  if (!answers_json.empty()) o.raw("answers", answers_json);
   return o.str();
 }
 

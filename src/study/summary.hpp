@@ -119,6 +119,8 @@ struct Summary {
   double setup_time = 0.0;           ///< s: meshes, hydrostatics, solver or simulator set-up
   double total_time = 0.0;           ///< s: the whole study (not the file output)
   double peak_memory_mb = 0.0;       ///< MiB, process maximum resident set so far
+  /// Simulation: the run's answers as one JSON object (io::run_answers_json), key `answers`; empty: none.
+  std::string answers_json;
   FrequencySummary frequency;        ///< meaningful when study == "frequency"
   SimulationSummary simulation;      ///< meaningful when study == "simulation"
 

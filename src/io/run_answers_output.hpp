@@ -1,0 +1,59 @@
+// The answers of a run (study/run_answers.hpp computes them) as the simulation file holds
+// them (docs/design/INTERFACES.md "Answers of a run") and as the run summary's `answers`
+// JSON object. A generic table: one row per (quantity, item, component) with the five
+// statistics mean, std, min, max, mpm (dim `statistic`), and one row per fatigue item.
+//   dims statistic (5), answer, fatigue_item
+//   statistic (statistic: names), answer (answer: "QUANTITY:ITEM:COMPONENT"), answer_quantity,
+//   answer_item, answer_component, answer_unit (answer: strings), answer_statistics
+//   (answer, statistic), answer_up_crossings (answer, int), answer_up_crossing_rate (answer, Hz);
+//   fatigue_item (fatigue_item: "QUANTITY:ITEM"), fatigue_quantity, fatigue_name,
+//   fatigue_tn_curve (strings), fatigue_mbl (N), fatigue_M, fatigue_K (at the mean load),
+//   fatigue_mean_ratio, fatigue_cycles, fatigue_damage, fatigue_damage_per_hour (1/h);
+//   global attributes answers_start_time, answers_end_time (s: the analysed window).
+// Depends on: io/netcdf_file, io/json_writer.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace abreast::io {
+
+class NetcdfFile;
+
+/// The names of the `statistic` dimension, in order.
+inline constexpr std::array<const char*, 5> kStatisticNames = {"mean", "std", "min", "max", "mpm"};
+
+struct AnswerRow {
+  std::string quantity;   ///< the record's variable: joint_force, joint_torque, element_force, fairlead_tension, motion, ...
+  std::string item;       ///< the joint, force element, line or body
+  std::string component;  ///< x, y, z, magnitude, a DOF name, or "" for a scalar series
+  std::string unit;
+  std::array<double, 5> values{};  ///< mean, std, min, max, mpm
+  long up_crossings = 0;
+  double up_crossing_rate = 0.0;   ///< Hz
+  std::string name() const { return quantity + ":" + item + ":" + component; }
+};
+
+struct FatigueRow {
+  std::string quantity, item, tn_curve;
+  double mbl = 0.0, M = 0.0, K = 0.0, mean_ratio = 0.0, cycles = 0.0, damage = 0.0, damage_per_hour = 0.0;
+  std::string name() const { return quantity + ":" + item; }
+};
+
+struct RunAnswers {
+  double start_time = 0.0, end_time = 0.0;  ///< s, the analysed window (after the wave ramp)
+  std::vector<AnswerRow> statistics;
+  std::vector<FatigueRow> fatigue;
+  bool empty() const { return statistics.empty() && fatigue.empty(); }
+};
+
+/// Defines and writes the answers' dimensions and variables into an open file (nothing when empty).
+void write_run_answers(NetcdfFile& nc, const RunAnswers& a);
+
+/// {"start_time", "end_time", "statistics": [{"name", "quantity", "item", "component", "unit",
+/// "mean", "std", "min", "max", "mpm", "up_crossing_rate"}], "fatigue": [{"name", "quantity",
+/// "item", "tn_curve", "mbl", "M", "K", "mean_ratio", "cycles", "damage", "damage_per_hour"}]}
+std::string run_answers_json(const RunAnswers& a);
+
+}  // namespace abreast::io
