@@ -1,0 +1,5 @@
+# Post-processing (src/post, issue 14): rainflow against ASTM E1049-85's example, T-N fatigue
+# against closed forms, statistics and the Rayleigh MPM on synthetic Gaussian records.
+abreast_test(test_post validation ${CMAKE_CURRENT_LIST_DIR}/test_rainflow.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/test_fatigue.cpp ${CMAKE_CURRENT_LIST_DIR}/test_statistics.cpp
+  DEPS abreast_post abreast_waves)
