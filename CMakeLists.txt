@@ -158,3 +158,7 @@ endif()
 target_compile_definitions(abreast PRIVATE
   ABREAST_PLOT_SCRIPT_BUILD="${CMAKE_CURRENT_SOURCE_DIR}/scripts/abreast_plot.py")
 install(FILES scripts/abreast_plot.py DESTINATION share/abreast)
+# `abreast report` runs scripts/abreast_report.py, found the same way (src/cli/report.cpp).
+target_compile_definitions(abreast PRIVATE
+  ABREAST_REPORT_SCRIPT_BUILD="${CMAKE_CURRENT_SOURCE_DIR}/scripts/abreast_report.py")
+install(FILES scripts/abreast_report.py DESTINATION share/abreast)
