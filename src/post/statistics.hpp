@@ -6,9 +6,10 @@
 //   most probable maximum (Rayleigh: narrow-band Gaussian, N maxima in the duration, the
 //   mode of the largest of N Rayleigh maxima for large N; e.g. DNV-RP-C205 (2019) §3.5.11,
 //   Ochi 1998 §8): MPM = x̄ + σ √(2 ln N) (NaN when N < 1).
-// Measured (tests/post/test_statistics.cpp): on 400 narrow-band random-phase records
-// (waves::WaveComponents) the fraction of records whose maximum stays below their MPM is
-// within sampling error of the theoretical F(MPM) = (1 − 1/N)^N.
+// The MPM is also the level a Gaussian record of N up-crossings up-crosses once on average
+// (Rice: E[up-crossings of x̄ + u] = N exp(−u²/2σ²)). Measured (tests/post/test_statistics.cpp,
+// 200 random-phase records of 1000 s, flat spectrum on [0.8, 1.2] rad/s): σ 0.3158 vs 0.3162,
+// ν0 0.16040 vs 0.16021 Hz, up-crossings of the MPM 0.90 ± 0.08 per record vs 1.
 // Depends on: nothing (std only).
 #pragma once
 
