@@ -15,7 +15,8 @@ Sections, each written only when the file has what it needs (the rest is skipped
                  the others one group "other joints"
   arms           arm_angles (time, arm, arm_angle) with the arm_limits bands, and the time
                  beyond alarm / disconnection (variables of the loading-arm envelope)
-  lines          fairlead and anchor tension per line (its MBL dashed)
+  lines          fairlead and anchor tension per line (its MBL dashed when the
+                 tension reaches half of it)
   elements       element_force of the springs, hawsers and fenders the answers list
   statistics     the answers table (answer_*: mean, std, min, max, mpm per quantity)
   fatigue        fatigue_* (T-N curve, damage over the window, per hour, life in years)
@@ -128,7 +129,7 @@ def section_run(r):
     if "answers_start_time" in r.ds.ncattrs():
         rows.append(["statistics window (s)", f"{num(r.attr('answers_start_time'))} … {num(r.attr('answers_end_time'))} "
                      "(the t = 0 record and the wave ramp left out)"])
-    out = "<h2 id='run'>Run</h2>\n" + table_html("run-table", ["", ""], rows)
+    out = "<h2 id='run'>Run</h2>\n" + table_html("run-table", ["", "value"], rows)
     warnings = [w for w in str(r.attr("warnings", "")).split("\n") if w.strip()]
     if warnings:
         out += "<h3>Warnings</h3><ul>" + "".join(f"<li>{html.escape(w)}</li>" for w in warnings) + "</ul>\n"
@@ -248,7 +249,8 @@ def section_lines(r):
         line, = axes[0][0].plot(r.t, ft[:, i] / 1e3, lw=0.8, label=name)
         if at is not None:
             axes[0][1].plot(r.t, at[:, i] / 1e3, lw=0.8, label=name)
-        if mbl is not None and np.isfinite(mbl[i]) and len(lines) <= 2:
+        # The MBL, dashed, when it is within the plotted range's scale (else it squashes the curves).
+        if mbl is not None and np.isfinite(mbl[i]) and np.nanmax(ft[:, i]) > 0.5 * mbl[i]:
             axes[0][0].axhline(mbl[i] / 1e3, color=line.get_color(), ls="--", lw=0.6)
     axes[0][0].set_title("Fairlead tension")
     if at is not None:
