@@ -130,6 +130,22 @@ struct SimulationResults {
   double constraint_violation_max = 0.0;      ///< m or rad, over every step (not only the records)
   double energy_drift_max = 0.0;              ///< J, max |E − E(0)| over every step
   std::vector<std::string> warnings;          ///< physics warnings of the run
+
+  // The answers of the run (docs/post_processing.md; docs/design/INTERFACES.md "Answers of a
+  // run"): statistics over [answers_start_time, answers_end_time] and fatigue, as in the file.
+  struct Statistic {
+    std::string quantity, item, component, unit;
+    double mean = 0.0, std = 0.0, min = 0.0, max = 0.0, mpm = 0.0;  ///< mpm = mean + std √(2 ln N)
+    long up_crossings = 0;
+    double up_crossing_rate = 0.0;  ///< Hz
+  };
+  struct Fatigue {
+    std::string quantity, item, tn_curve;
+    double mbl = 0.0, M = 0.0, K = 0.0, mean_ratio = 0.0, cycles = 0.0, damage = 0.0, damage_per_hour = 0.0;
+  };
+  double answers_start_time = 0.0, answers_end_time = 0.0;  ///< s
+  std::vector<Statistic> statistics;
+  std::vector<Fatigue> fatigue;
 };
 
 /// Runs the scenario for its duration (or until the state is no longer finite:

@@ -85,7 +85,7 @@ void register_studies(py::module_& m) {
         {
           py::gil_scoped_release release;
           const study::SimulationResult r = study::run_simulation(sc, options, progress_of(progress));
-          const io::OutputAttributes attributes = study::output_attributes(kind == "file" ? value : source, r.summary);
+          const io::OutputAttributes attributes = study::output_attributes(kind == "file" ? value : source, r);
           io::write_simulation(output, r.record, attributes);
           warnings = r.summary.warnings;
         }

@@ -41,7 +41,7 @@ def test_time_series_are_the_cli_netcdf(scenario, cli_run, comparable_attrs):
     for name, v in ref.variables.items():
         assert ds[name].dims == v.dims and ds[name].attrs == v.attrs, name
         if v.dtype.kind == "f":
-            np.testing.assert_allclose(ds[name].values, v.values, rtol=0, atol=ROUND_OFF * max(np.abs(v.values).max(), 1e-300),
+            np.testing.assert_allclose(ds[name].values, v.values, rtol=0, atol=ROUND_OFF * max(np.nanmax(np.abs(v.values)), 1e-300),
                                        err_msg=name)
         else:
             np.testing.assert_array_equal(ds[name].values, v.values, err_msg=name)

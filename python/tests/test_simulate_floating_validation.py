@@ -64,7 +64,7 @@ def test_dataset_is_the_cli_netcdf(runs, comparable_attrs):
         assert ds[name].dims == v.dims and ds[name].attrs == v.attrs, name
         if v.dtype.kind == "f":
             np.testing.assert_allclose(ds[name].values, v.values, rtol=0,
-                                       atol=ROUND_OFF * max(np.abs(v.values).max(initial=0.0), 1e-300), err_msg=name)
+                                       atol=ROUND_OFF * max(np.nanmax(np.abs(v.values), initial=0.0), 1e-300), err_msg=name)
         else:
             np.testing.assert_array_equal(ds[name].values, v.values, err_msg=name)
     assert set(ds.attrs) == set(ref.attrs)

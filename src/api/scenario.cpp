@@ -204,6 +204,14 @@ void write_simulation(const SimulationResults& r, const std::filesystem::path& p
   attr.constraint_violation_max = r.constraint_violation_max;
   attr.energy_drift_max = r.energy_drift_max;
   attr.warnings = r.warnings;
+  attr.answers.start_time = r.answers_start_time;
+  attr.answers.end_time = r.answers_end_time;
+  for (const auto& a : r.statistics)
+    attr.answers.statistics.push_back(
+        {a.quantity, a.item, a.component, a.unit, {a.mean, a.std, a.min, a.max, a.mpm}, a.up_crossings, a.up_crossing_rate});
+  for (const auto& f : r.fatigue)
+    attr.answers.fatigue.push_back({f.quantity, f.item, f.tn_curve, f.mbl, f.M, f.K, f.mean_ratio, f.cycles, f.damage,
+                                    f.damage_per_hour});
   io::write_simulation(path, rec, attr);
 }
 

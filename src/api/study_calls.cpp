@@ -97,8 +97,15 @@ SimulationResults run_simulation(const Scenario& scenario, const RunOptions& opt
   o.max_wall_time_s = options.max_wall_time_s;
   const study::SimulationResult r = study::run_simulation(sc, o, options.progress);
   const io::SimulationRecord& rec = r.record;
-  const io::OutputAttributes attr = study::output_attributes(sc.file, r.summary);
+  const io::OutputAttributes attr = study::output_attributes(sc.file, r);
   SimulationResults out;
+  out.answers_start_time = r.answers.start_time;
+  out.answers_end_time = r.answers.end_time;
+  for (const auto& a : r.answers.statistics)
+    out.statistics.push_back({a.quantity, a.item, a.component, a.unit, a.values[0], a.values[1], a.values[2], a.values[3],
+                              a.values[4], a.up_crossings, a.up_crossing_rate});
+  for (const auto& f : r.answers.fatigue)
+    out.fatigue.push_back({f.quantity, f.item, f.tn_curve, f.mbl, f.M, f.K, f.mean_ratio, f.cycles, f.damage, f.damage_per_hour});
   out.scenario_file = attr.scenario_file;
   out.time_step = attr.time_step;
   out.bodies = rec.bodies;
