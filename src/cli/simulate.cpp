@@ -55,6 +55,7 @@ void run(const Args& a) {
     std::cerr << fmt::format("simulate: {}: {}; max constraint violation {:.3g}; max energy drift {:.3g} J; {:.1f} s\n",
                              study::to_string(r.summary.termination), r.summary.message, m.constraint_violation_max,
                              m.energy_drift_max, r.summary.total_time);
+    if (m.n_arms > 0) std::cerr << "simulate: " << m.arm_envelope << "\n";
     std::cerr << fmt::format("simulate: wrote {} ({} records)\n", out.string(), r.record.time.size());
     if (!a.vtk.empty())
       std::cerr << fmt::format("simulate: wrote {} VTK files of the lines and lines.vtk.series to {}\n",

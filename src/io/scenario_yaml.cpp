@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "io/force_yaml.hpp"
 #include "io/loading_yaml.hpp"
+#include "io/scenario_arms.hpp"
 #include "io/scenario_floating.hpp"
 #include "io/scenario_mooring.hpp"
 #include "io/yaml_util.hpp"
@@ -190,6 +191,7 @@ struct Parser {
     if (!list.IsDefined() || list.IsNull()) return;
     y.expect_sequence(list, "joints");
     std::set<std::string> names;
+    for (const auto& j : model.joints) names.insert(j.name);  // the loading arms' joints
     for (std::size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       const std::string ctx = item("joints", i);
@@ -296,13 +298,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.text = text;
   y.check_keys(y.root(), "the scenario", {"simulation", "bodies", "joints", "forces", "mass_blocks", "environment",
                                           "hydrodynamics", "waves", "output_points", "line_types", "seabed", "current",
-                                          "lines", "line_settle"});
+                                          "lines", "line_settle", "loading_arms"});
   Parser p{y, s.model};
   p.simulation(s);
   // The water first: floating bodies take their defaults from the database.
   std::shared_ptr<FloatingScenario> floating = parse_hydrodynamics(y);
   p.floating = floating.get();
   p.bodies();
+  s.arms = parse_loading_arms(y, s);  // bodies and joints of the arms (io/scenario_arms.hpp)
   p.joints();
   p.forces();
   p.mass_blocks();

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hydro/database.hpp"
+#include "mbd/loading_arm.hpp"
 #include "mbd/model.hpp"
 #include "mbd/simulator.hpp"
 #include "mooring/line.hpp"
@@ -59,6 +60,12 @@ struct MooringScenario {
   double setup_time_s = 0.0;            ///< wall time of the lines' set-up and settle, s
 };
 
+/// The loading arms of a scenario with `loading_arms` (io/scenario_arms.hpp; their bodies and
+/// joints are in Scenario::model).
+struct ArmsScenario {
+  std::vector<mbd::LoadingArm> arms;
+};
+
 struct Scenario {
   mbd::Model model;
   mbd::StepOptions options;  ///< time_step from `simulation.time_step`
@@ -70,6 +77,8 @@ struct Scenario {
   std::shared_ptr<const FloatingScenario> floating;
   /// Present when the scenario has `lines` (mooring lines; their elements are in model.elements).
   std::shared_ptr<const MooringScenario> mooring;
+  /// Present when the scenario has `loading_arms`.
+  std::shared_ptr<const ArmsScenario> arms;
 };
 
 /// Parses scenario text; `file` names it in messages.

@@ -178,6 +178,7 @@ const std::vector<RecordSeries>& record_series() {
       {"anchor_force", &R::anchor_force},
       {"node_position", &R::node_position},
       {"element_tension", &R::element_tension},
+      {"arm_angles", &R::arm_angles},
   };
   return series;
 }
@@ -328,7 +329,36 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       nc.put_attribute(NetcdfFile::kGlobal, "warnings", warnings);
       nc.put_attribute(NetcdfFile::kGlobal, "n_warnings", static_cast<int>(attr.warnings.size()));
     }
+    const std::size_t na = r.arms.size();
+    const bool arms = na > 0 && r.arm_angles.size() == nt * na * 3 && r.arm_limits.size() == na * 12 &&
+                      r.arm_time_beyond_alarm.size() == na * 3 && r.arm_time_beyond_disconnect.size() == na * 3 &&
+                      r.arm_first_disconnect_time.size() == na;
+    int v_arm = -1, v_aa = -1, v_alim = -1, v_aang = -1, v_alname = -1, v_ata = -1, v_atd = -1, v_afd = -1;
+    if (arms) {  // loading arms (docs/loading_arms.md)
+      const int ar = nc.define_dimension("arm", na);
+      const int aa = nc.define_dimension("arm_angle", 3);
+      const int al = nc.define_dimension("arm_limit", 4);
+      v_arm = nc.define_string("arm", {ar});
+      v_aang = nc.define_string("arm_angle", {aa});
+      v_alname = nc.define_string("arm_limit", {al});
+      v_aa = var("arm_angles", {t, ar, aa}, "rad",
+                 "slew from the initial heading, inboard arm from the vertical, outboard: angle between the arms");
+      v_alim = var("arm_limits", {ar, aa, al}, "rad", "operating envelope: alarm and disconnection bands");
+      v_ata = var("arm_time_beyond_alarm", {ar, aa}, "s", "time the angle spent outside its alarm band");
+      v_atd = var("arm_time_beyond_disconnect", {ar, aa}, "s", "time the angle spent outside its disconnection band");
+      v_afd = var("arm_first_disconnect_time", {ar}, "s", "first time any angle left its disconnection band (NaN: never)");
+    }
     nc.put(v_time, r.time);
+    if (arms) {
+      nc.put(v_arm, r.arms);
+      nc.put(v_aang, std::vector<std::string>{"slew", "inboard", "outboard"});
+      nc.put(v_alname, std::vector<std::string>{"alarm_lo", "alarm_hi", "disconnect_lo", "disconnect_hi"});
+      nc.put(v_aa, r.arm_angles);
+      nc.put(v_alim, r.arm_limits);
+      nc.put(v_ata, r.arm_time_beyond_alarm);
+      nc.put(v_atd, r.arm_time_beyond_disconnect);
+      nc.put(v_afd, r.arm_first_disconnect_time);
+    }
     nc.put(v_body, r.bodies);
     nc.put(v_joint, r.joints);
     nc.put(v_xyz, std::vector<std::string>{"x", "y", "z"});

@@ -77,6 +77,16 @@ struct SimulationRecord {
   std::vector<double> node_position;                                                // (time, node, 3)
   std::vector<double> element_tension;                                              // (time, element)
 
+  // Loading arms (mbd/loading_arm.hpp; docs/loading_arms.md), filled by the caller (study):
+  // dims arm (names), arm_angle (slew, inboard, outboard), arm_limit (alarm_lo, alarm_hi,
+  // disconnect_lo, disconnect_hi); written when `arms` is not empty.
+  std::vector<std::string> arms;
+  std::vector<double> arm_angles;                 ///< (time, arm, arm_angle), rad
+  std::vector<double> arm_limits;                 ///< (arm, arm_angle, arm_limit), rad
+  std::vector<double> arm_time_beyond_alarm;      ///< (arm, arm_angle), s
+  std::vector<double> arm_time_beyond_disconnect; ///< (arm, arm_angle), s
+  std::vector<double> arm_first_disconnect_time;  ///< (arm), s; NaN: none
+
   explicit SimulationRecord(const mbd::Model& model);
   /// Appends the simulator's current state.
   void append(const mbd::Simulator& sim);

@@ -90,6 +90,12 @@ std::string simulation_json(const SimulationSummary& m) {
     o.integer("wave_components", m.wave_components).number("wave_variance", m.wave_variance).boolean("drift", m.drift);
   }
   if (m.n_lines > 0) o.integer("n_lines", m.n_lines).integer("line_contact_failures", m.line_contact_failures);
+  if (m.n_arms > 0)
+    o.integer("n_arms", m.n_arms)
+        .number("arm_alarm_time_max", m.arm_alarm_time_max)
+        .number("arm_disconnect_time_max", m.arm_disconnect_time_max)
+        .number("arm_first_disconnect_time", m.arm_first_disconnect_time)
+        .text("arm_envelope", m.arm_envelope);
   return o.str(2);
 }
 

@@ -107,6 +107,12 @@ struct SimulationSummary {
   // Mooring lines (with `lines`; n_lines = 0 otherwise).
   int n_lines = 0;
   long line_contact_failures = 0;      ///< line steps whose seabed contact set had not settled (all lines)
+  // Loading arms (with `loading_arms`; n_arms = 0 otherwise; docs/loading_arms.md).
+  int n_arms = 0;
+  double arm_alarm_time_max = 0.0;       ///< s, the longest time one angle of one arm spent beyond its alarm band
+  double arm_disconnect_time_max = 0.0;  ///< s, ... beyond its disconnection band
+  double arm_first_disconnect_time = std::numeric_limits<double>::quiet_NaN();  ///< s, NaN: none
+  std::string arm_envelope;              ///< one line on the above (the worst arm and angle named)
 };
 
 struct Summary {
