@@ -117,8 +117,9 @@ std::shared_ptr<ArmsScenario> parse_loading_arms(const YamlReader& y, Scenario& 
                                         : std::string("a whole number 1 … 100"));
     count = static_cast<int>(v);
   }
-  if (count == 0)
-    throw InputError(y.where(sec), "loading_arms has no arm", "an 'arms' list or 'count: N'");
+  if (count == 0 && list.IsDefined())
+    throw InputError(y.where(list), "loading_arms.arms is empty", "one map per arm, or no 'arms' key for one arm");
+  if (count == 0) count = 1;  // the section's keys make one arm
   const mbd::Vec3 spacing = y.optional_vector3(sec, "spacing", sctx, mbd::Vec3::Zero());
 
   auto out = std::make_shared<ArmsScenario>();

@@ -6,7 +6,7 @@
 // io/scenario_yaml.cpp: every complaint is an InputError "FILE:LINE: what (expected what)".
 //
 //   loading_arms:
-//     count: 4                 # optional: arms arm1 … arm4 from the keys below
+//     count: 4                 # optional (default 1, or the entries of `arms`): arms arm1 … arm4
 //     spacing: [5.0, 0, 0]     # optional, m: arm k's base and manifold points + (k − 1) spacing
 //                              # (in each body's axes; both bodies' axes taken as parallel)
 //     base: {body: flng, point: [x, y, z]}        # riser foot, body axes about its COG (ground: global)
