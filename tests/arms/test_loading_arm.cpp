@@ -28,7 +28,9 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "io/netcdf_file.hpp"
 #include "io/scenario_yaml.hpp"
+#include "io/simulation_output.hpp"
 #include "mbd/loading_arm.hpp"
 #include "study/simulation_study.hpp"
 
@@ -269,6 +271,34 @@ void expect_statics(const std::string& text) {
     EXPECT_NEAR(pa[1], arm.initial.angles[mbd::kOutboard], 1e-9);
   }
   std::printf("hand statics: worst relative error force %.2e, moment %.2e\n", worst_f, worst_m);
+}
+
+// The example's four arms: their joint loads are the hand statics too; the arm outputs reach the
+// NetCDF file with their dimensions and names (read back as written).
+TEST(LoadingArmStatics, ExampleArmsEqualHandStaticsAndReachTheFile) {
+  std::ifstream in(std::string(ABREAST_SOURCE_DIR) + "/examples/loading_arms.yaml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  expect_statics(text);
+  const abreast::io::Scenario sc = abreast::io::parse_scenario(text, "loading_arms.yaml");
+  ASSERT_EQ(sc.arms->arms.size(), 4u);
+  // 5 m apart along x, aft (arm1) to forward (arm4).
+  EXPECT_NEAR(sc.arms->arms[3].initial.base.x() - sc.arms->arms[0].initial.base.x(), 15.0, 1e-12);
+  const auto r = abreast::study::run_simulation(sc);
+  const std::string path = ::testing::TempDir() + "loading_arms.nc";
+  abreast::io::write_simulation(path, r.record, abreast::study::output_attributes("loading_arms.yaml", r.summary));
+  const abreast::io::NetcdfReader nc(path);
+  EXPECT_EQ(nc.strings("arm"), (std::vector<std::string>{"arm1", "arm2", "arm3", "arm4"}));
+  EXPECT_EQ(nc.strings("arm_angle"), (std::vector<std::string>{"slew", "inboard", "outboard"}));
+  EXPECT_EQ(nc.doubles("arm_angles"), r.record.arm_angles);
+  EXPECT_EQ(nc.doubles("arm_angles").size(), r.record.time.size() * 4 * 3);
+  EXPECT_EQ(nc.doubles("arm_limits"), r.record.arm_limits);
+  EXPECT_EQ(nc.doubles("arm_time_beyond_alarm"), std::vector<double>(12, 0.0));
+  EXPECT_EQ(nc.doubles("arm_time_beyond_disconnect"), std::vector<double>(12, 0.0));
+  EXPECT_TRUE(std::isnan(nc.doubles("arm_first_disconnect_time")[0]));
+  EXPECT_THAT(nc.text_attribute("summary"), HasSubstr("\"arm_envelope\": \"4 loading arms: beyond alarm 0 s"));
+  const auto joints = nc.strings("joint");
+  EXPECT_EQ(joints[4], "arm2_slew");
+  EXPECT_EQ(joints[7], "arm2_swivel");
 }
 
 TEST(LoadingArmStatics, SimulatedJointLoadsEqualHandStaticsOnGround) { expect_statics(kStaticsGround); }
