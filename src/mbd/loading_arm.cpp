@@ -131,6 +131,36 @@ LoadingArm add_loading_arm(Model& model, const LoadingArmSpec& s) {
   outboard.inertia = pipe_inertia(s.outboard_mass, L2, r, Rt * u2);
   outboard.orientation = q;
 
+  // Velocities: the arm's joint rates q̇ (slew, inboard, outboard) that carry the tip with the
+  // manifold point, J q̇ = v_manifold(T) − v_base(T), J's columns a_i × (T − P_i) (the
+  // transpose of the statics' matrix); each body then moves with the base plus the rates of
+  // the joints before it.
+  const auto motion_of = [&](int b) {
+    if (b == kGround) return std::pair<Vec3, Vec3>{Vec3::Zero(), Vec3::Zero()};
+    const Body& body = model.bodies[static_cast<std::size_t>(b)];
+    return std::pair<Vec3, Vec3>{body.velocity, body.angular_velocity};
+  };
+  const auto point_velocity = [&](int b, const Vec3& p) {
+    if (b == kGround) return Vec3(Vec3::Zero());
+    const Body& body = model.bodies[static_cast<std::size_t>(b)];
+    return Vec3(body.velocity + body.angular_velocity.cross(p - body.position));
+  };
+  const std::array<Vec3, 3> P = {c.base, c.inboard_hinge, c.elbow}, axis = {z, y, y};
+  Mat3 J;
+  for (int i = 0; i < 3; ++i) J.col(i) = axis[i].cross(c.tip - P[i]);
+  const Vec3 rates = J.fullPivLu().solve(point_velocity(s.manifold_body, c.tip) - point_velocity(s.base_body, c.tip));
+  const Vec3 omega_base = motion_of(s.base_body).second;
+  Body* links[3] = {&riser, &inboard, &outboard};
+  for (int k = 0; k < 3; ++k) {
+    Body& b = *links[k];
+    b.velocity = point_velocity(s.base_body, b.position);
+    b.angular_velocity = omega_base;
+    for (int i = 0; i <= k; ++i) {
+      b.velocity += rates(i) * axis[i].cross(b.position - P[i]);
+      b.angular_velocity += rates(i) * axis[i];
+    }
+  }
+
   const int first = static_cast<int>(model.bodies.size());
   arm.riser = first;
   arm.inboard = first + 1;

@@ -29,7 +29,9 @@
 // Bodies (assumptions, docs/loading_arms.md): each link is a thin-walled pipe of radius r along
 // its axis (transverse inertia m (L²/12 + r²/2), axial m r²), the counterweight a point mass;
 // the riser's COG at H/2, the outboard's (coupler included) at L2/2. All three bodies start
-// with the arm frame's orientation.
+// with the arm frame's orientation, and with the velocities that carry the tip with the
+// manifold point (joint rates q̇ from J q̇ = v_manifold(T) − v_base(T), J's columns
+// a_i × (T − P_i)); at rest when base and manifold are.
 // Hand statics (arm_statics): the tip force F (manifold on outboard arm) solves the three
 // moment balances about the free axes, for the parts beyond each joint P_i with axis a_i:
 //   a_i · [ Σ_beyond (G_k − P_i) × m_k g + (T − P_i) × F ] = 0,  i = slew, inboard, outboard,
@@ -119,7 +121,7 @@ struct LoadingArm {
 
 /// Appends the arm's three bodies (NAME_riser, NAME_inboard, NAME_outboard) and four joints
 /// (NAME_slew, NAME_inboard, NAME_outboard, NAME_swivel) to `model`, at the inverse
-/// kinematics of the bodies' initial poses. @throws std::invalid_argument when the arm cannot
+/// kinematics of the bodies' initial poses (and velocities, file header). @throws std::invalid_argument when the arm cannot
 /// reach its manifold (call solve_arm first for the numbers).
 LoadingArm add_loading_arm(Model& model, const LoadingArmSpec& spec);
 

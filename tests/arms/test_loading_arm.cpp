@@ -4,7 +4,8 @@
 //    (1e-12 of the arm's size: a few ulps of the trigonometry), the links have their lengths, and
 //    the angles measured independently from the joint points (acos/atan2 of the link vectors)
 //    equal the IK angles; angles from the simulated poses (record at t = 0 and after settling)
-//    equal them too.
+//    equal them too. On a moving deck the arm's initial velocities keep every joint point
+//    together and the tip on the manifold (1e-12 m/s).
 //  - Hand statics (Drake-benchmark style): the reference mbd::arm_statics against two
 //    configurations worked by hand (inboard horizontal with the outboard vertical; inboard
 //    vertical with the outboard horizontal), to 1e-12 relative; then the simulated joint loads
@@ -87,6 +88,8 @@ TEST(LoadingArmIk, TipOnTheManifoldForSeveralGeometries) {
     const Vec3 e = c.base_euler_deg * kDeg;
     deck.orientation = mbd::Quat(Eigen::AngleAxisd(e.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(e.y(), Vec3::UnitY()) *
                                  Eigen::AngleAxisd(e.x(), Vec3::UnitX()));
+    deck.velocity = Vec3(0.3, -0.2, 0.1);  // a moving deck: the arm's velocities follow it
+    deck.angular_velocity = Vec3(0.01, 0.02, -0.03);
     model.bodies.push_back(deck);
     mbd::LoadingArmSpec s = spec_of(c.H, c.L1, c.L2);
     s.base_body = 0;
@@ -116,6 +119,20 @@ TEST(LoadingArmIk, TipOnTheManifoldForSeveralGeometries) {
     // The bodies: COGs as stated (riser at H/2, outboard at L2/2), joints at the points.
     EXPECT_LT((model.bodies[arm.riser].position - (k.base + 0.5 * c.H * z)).norm(), 1e-12 * scale);
     EXPECT_LT((model.bodies[arm.outboard].position - 0.5 * (k.elbow + k.tip)).norm(), 1e-12 * scale);
+    // Velocities: every joint point moves alike on both its bodies, the tip with the (fixed)
+    // manifold, and each hinge turns only about its axis (1e-12 m/s, rad/s).
+    const auto vel = [&](int b, const Vec3& p) {
+      const mbd::Body& body = model.bodies[static_cast<std::size_t>(b)];
+      return Vec3(body.velocity + body.angular_velocity.cross(p - body.position));
+    };
+    const auto omega = [&](int b) { return model.bodies[static_cast<std::size_t>(b)].angular_velocity; };
+    EXPECT_LT((vel(arm.riser, k.base) - vel(0, k.base)).norm(), 1e-12);
+    EXPECT_LT((vel(arm.inboard, k.inboard_hinge) - vel(arm.riser, k.inboard_hinge)).norm(), 1e-12);
+    EXPECT_LT((vel(arm.outboard, k.elbow) - vel(arm.inboard, k.elbow)).norm(), 1e-12);
+    EXPECT_LT(vel(arm.outboard, k.tip).norm(), 1e-12);
+    EXPECT_LT((omega(arm.riser) - omega(0)).cross(z).norm(), 1e-12);
+    EXPECT_LT((omega(arm.inboard) - omega(arm.riser)).cross(k.frame.col(1)).norm(), 1e-12);
+    EXPECT_LT((omega(arm.outboard) - omega(arm.inboard)).cross(k.frame.col(1)).norm(), 1e-12);
     EXPECT_EQ(model.joints[arm.swivel].name, "arm1_swivel");
     EXPECT_EQ(model.joints[arm.slew].name, "arm1_slew");
     EXPECT_NO_THROW(model.validate());
@@ -360,12 +377,11 @@ loading_arms:
   // Angles along the run against the kinematics of the prescribed sway (y = A sin ωt). The
   // ship's sway lags by the stepper's phase error ω t (ωh)²/24 = 5.2e-6 rad at t = 20 s
   // (semi-implicit Euler's frequency error), 1.3e-6 rad of slew (× A/x0): tolerance 3e-6 rad.
-  // The arm starts at rest while the ship sways at A ω: the stabilisation pulls the arm onto
-  // the moving manifold within a few relaxation times τ = 2 h (5.8e-5 rad of slew at t = h,
-  // 3e-8 rad by t = 0.05 s); compared from t = 0.1 s (10 τ) on.
+  // The arm starts with the joint rates that carry its tip with the swaying manifold (without
+  // them, at rest, the stabilisation would pull it on within a few steps: 5.8e-5 rad of slew
+  // at t = h).
   double worst_angle = 0;
   for (std::size_t t = 0; t < rec.time.size(); ++t) {
-    if (rec.time[t] < 0.1) continue;
     worst_angle = std::max(worst_angle, std::abs(rec.arm_angles[3 * t] - slew(rec.time[t])));
     worst_angle = std::max(worst_angle, std::abs(rec.arm_angles[3 * t + 2] - outboard(rec.time[t])));
   }
