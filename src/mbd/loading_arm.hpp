@@ -41,6 +41,14 @@
 // and the swivel's is (F, 0). In the arm plane with gravity along −ẑ this is the textbook pair:
 // the outboard arm's moment about E and the inboard + outboard arms' moment about A give F_x,
 // F_z, and F_y = 0 (weights have no moment about the vertical slew axis).
+// Sources: the two-link planar inverse kinematics is the textbook one (J. J. Craig,
+// Introduction to Robotics, ch. 4); the alarm / disconnection zones of an arm's operating
+// envelope follow OCIMF's Design and Construction Specification for Marine Loading Arms (the
+// concept only: vendors' limits are not public, the defaults here are assumptions).
+// Measured (tests/arms/test_loading_arm.cpp): IK tip on the manifold within 1e-12 of the arm's
+// size on four geometries; simulated joint loads (SPOOK, hard joints) against arm_statics
+// within 2.3e-12 relative; time beyond a band of a harmonic sway within 3.5e-5 s of the closed
+// form over two 10 s periods (output step 0.01 s).
 // Envelope: time_beyond() integrates the time a sampled angle spends outside [lo, hi], the
 // samples joined linearly (crossings interpolated: O(Δt²) per crossing for a smooth angle).
 #pragma once
