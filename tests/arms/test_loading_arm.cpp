@@ -16,7 +16,8 @@
 //    slew and outboard limits; the time beyond each band and the first disconnection against the
 //    closed form of a harmonic motion, T (1 − (2/π) asin s*) per period for |sin| > s*.
 //  - Bad input: unreachable (too far, too near), straight above the slew axis, outside the
-//    envelope, bad envelopes and counts, by message; the CLI exits 2.
+//    envelope, bad envelopes and counts, by message; the CLI exits 2 with the message, and
+//    prints the envelope line of a run.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -482,6 +483,23 @@ TEST(LoadingArmInput, CommandExitsTwoOnAnUnreachableArm) {
   std::ifstream err(path + ".err");
   const std::string message((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
   EXPECT_THAT(message, HasSubstr("arms_unreachable.yaml:4: arm 'arm1' cannot reach its manifold: distance 30.6 m"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(LoadingArmInput, SimulatePrintsTheEnvelopeLine) {
+  const std::string out = ::testing::TempDir() + "arms_print";
+  const std::string cmd = std::string(ABREAST_BINARY) + " simulate " + ABREAST_SOURCE_DIR +
+                          "/examples/loading_arms.yaml -o " + out + ".nc 2>" + out + ".err";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0);
+  std::ifstream err(out + ".err");
+  const std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("simulate: 4 loading arms: beyond alarm 0 s at most, beyond disconnection 0 s; no "
+                              "disconnection\n"));
 }
 
 }  // namespace
