@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "timedomain/cargo_transfer.hpp"
 
 namespace abreast::io {
 
@@ -41,6 +42,8 @@ LoadedCondition read_loading(const YamlReader& y, const YAML::Node& node, const 
   if (index < 0)
     throw InputError(y.where(sn), "key 'ship' in " + ctx + ": no ship '" + l.ship + "' in " + l.file, "one of: " + names);
   out.ship = sc.ships[static_cast<std::size_t>(index)];
+  out.ship_index = index;
+  out.transfer = sc.transfer;
   out.condition = out.ship.condition;
   if (const YAML::Node tn = y.optional(node, "time_h"); tn.IsDefined()) {
     const double t = y.to_double(tn, YamlReader::key_in("time_h", ctx));
@@ -72,6 +75,41 @@ LoadedCondition read_loading(const YamlReader& y, const YAML::Node& node, const 
   l.free_surface_transverse = out.properties.free_surface_transverse;
   l.free_surface_longitudinal = out.properties.free_surface_longitudinal;
   return out;
+}
+
+std::shared_ptr<const mbd::MassSchedule> follow_transfer(const YamlReader& y, const YAML::Node& node, const std::string& ctx,
+                                                         const LoadedCondition& c, int model_body, bool floating) {
+  const YAML::Node f = y.optional(node, "follow_transfer");
+  if (!f.IsDefined() || !y.to_bool(f, YamlReader::key_in("follow_transfer", ctx))) return nullptr;
+  const LoadingSource& l = c.source;
+  if (!floating)
+    throw InputError(y.where(f), "key 'follow_transfer' in " + ctx + " on a body without hydrodynamic_body",
+                     "follow_transfer on a floating body (its mass block changes with the cargo)");
+  if (!c.transfer)
+    throw InputError(y.where(f), "key 'follow_transfer' in " + ctx + ": " + l.file + " has no transfer",
+                     "a stability case with a transfer schedule, or no follow_transfer");
+  const bool donor = c.ship_index == c.transfer->from, receiver = c.ship_index == c.transfer->to;
+  if (!donor && !receiver)
+    throw InputError(y.where(f), "key 'follow_transfer' in " + ctx + ": ship '" + l.ship + "' is not in the transfer of " + l.file,
+                     "the transfer's donor (from) or receiver (to)");
+  timedomain::TransferShip ship;
+  ship.start = c.ship.condition;
+  ship.receiver = receiver;
+  ship.attitude = c.floating.attitude;
+  ship.reference_center = c.properties.center_of_gravity;
+  ship.reference_free_surface_x = c.properties.free_surface_transverse;
+  ship.reference_free_surface_y = c.properties.free_surface_longitudinal;
+  try {
+    const auto& sch = c.transfer->schedule;
+    const std::string name = fmt::format("ship '{}' of {} ({} of the transfer, {:g} m3/h for {:g} h), from time_h = {:g} h, "
+                                         "held at the end after {:g} s",
+                                         l.ship, l.file, receiver ? "receiver" : "donor", sch.rate, sch.duration,
+                                         l.time_h.value_or(0.0), 3600.0 * (sch.duration - l.time_h.value_or(0.0)));
+    return std::make_shared<const timedomain::CargoTransferSchedule>(name, model_body, std::move(ship),
+                                                                     c.transfer->schedule, l.time_h.value_or(0.0));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(y.where(f), std::string(e.what()) + " (" + ctx + ")", "a transfer the ship's tanks can serve to its end");
+  }
 }
 
 Eigen::Matrix3d body_axes_inertia(const LoadedCondition& c) {

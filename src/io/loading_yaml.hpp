@@ -5,15 +5,19 @@
 // by rate × T). Reads the case, floats the condition in water of density rho and converts it
 // with stability::mass_properties at the equilibrium — the physics is there; here the files,
 // the keys and the messages (file:line: key ..., exit 2).
-// Depends on: io/stability_case, io/yaml_util, stability.
+// `follow_transfer: true` (abreast simulate): the body's mass, centre of gravity, inertia and
+// free-surface moments follow the transfer from time_h on (timedomain/cargo_transfer.hpp).
+// Depends on: io/stability_case, io/yaml_util, stability, timedomain (cargo_transfer).
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "io/stability_case.hpp"
 #include "io/yaml_util.hpp"
+#include "mbd/mass_schedule.hpp"
 #include "stability/loading.hpp"
 
 namespace abreast::io {
@@ -37,6 +41,8 @@ struct LoadedCondition {
   stability::LoadingCondition condition;   ///< at time_h
   stability::Floating floating;            ///< the equilibrium
   stability::MassProperties properties;    ///< ship axes
+  int ship_index = 0;                      ///< in the stability case
+  std::optional<StabilityTransferCase> transfer;  ///< the case's transfer, when it has one
 };
 
 /// Reads `node` (the `loading` map; `ctx` e.g. "bodies[0].loading"; `extra_keys` allowed
@@ -45,6 +51,15 @@ struct LoadedCondition {
 /// outside it, a condition that does not float or has no lightship radii.
 LoadedCondition read_loading(const YamlReader& y, const YAML::Node& node, const std::string& ctx,
                              std::optional<double> rho, const std::vector<std::string>& extra_keys = {});
+
+/// `follow_transfer: true|false` of a simulation body's `loading` map (read with
+/// extra_keys {"follow_transfer"}): the body's mass properties follow the case's transfer from
+/// time_h (timedomain/cargo_transfer.hpp); nullptr when the key is absent or false. Throws
+/// InputError (file:line of the key): the case has no transfer, the ship is neither its donor
+/// nor its receiver, the body is not a floating body (`floating` false), the schedule cannot
+/// be served to its end.
+std::shared_ptr<const mbd::MassSchedule> follow_transfer(const YamlReader& y, const YAML::Node& node, const std::string& ctx,
+                                                         const LoadedCondition& c, int model_body, bool floating);
 
 /// The inertia tensor about G in the axes of the floating body (earth-aligned at the
 /// equilibrium: R I Rᵀ with R = Ry(θ) Rx(φ)), kg·m².

@@ -132,7 +132,9 @@ struct Parser {
                              "the loading condition's mass and inertia, or these keys without loading");
         std::optional<double> rho;
         if (hydro_body) rho = floating->database.rho;
-        const LoadedCondition lc = read_loading(y, loading, ctx + ".loading", rho);
+        const LoadedCondition lc = read_loading(y, loading, ctx + ".loading", rho, {"follow_transfer"});
+        if (auto ms = follow_transfer(y, loading, ctx + ".loading", lc, static_cast<int>(i), hydro_body))
+          model.mass_schedules.push_back(std::move(ms));
         if (hydro_body && std::abs(lc.properties.mass - b.mass) > 1e-9 * b.mass)
           throw InputError(y.where(loading), fmt::format("the loading condition of {}.loading has {:.10g} kg, the database's "
                                                          "body {:.10g} kg",

@@ -36,6 +36,7 @@ SimulationRecord::SimulationRecord(const mbd::Model& model) {
   for (const auto& j : model.joints) joints.push_back(j.name);
   force_elements = model.force_element_names();
   for (const auto& e : model.elements) floating = floating || component_of(e->type()) >= 0;
+  mass_schedules = !model.mass_schedules.empty();
   // Mooring lines: the simulator's elements are the model's forces, then its elements.
   for (std::size_t i = 0; i < model.elements.size(); ++i) {
     const auto* line = dynamic_cast<const mooring::MooringLine*>(model.elements[i].get());
@@ -92,6 +93,12 @@ void SimulationRecord::append(const mbd::Simulator& sim) {
   }
   power_conservative.push_back(pc);
   power_non_conservative.push_back(pn);
+  if (mass_schedules)
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const mbd::BodyMassProperties& p = sim.mass_properties(static_cast<int>(b));
+      body_mass.push_back(p.mass);
+      push3(body_cog, p.center);
+    }
   for (std::size_t l = 0; l < lines.size(); ++l) {
     const auto& line = dynamic_cast<const mooring::MooringLine&>(sim.element(line_element_[l]));
     // Before the first step the line has no multipliers: its outputs at t = 0 are given.
@@ -170,6 +177,8 @@ const std::vector<RecordSeries>& record_series() {
       {"drift_force", &R::drift_force},
       {"viscous_force", &R::viscous_force},
       {"wave_elevation", &R::wave_elevation},
+      {"body_mass", &R::body_mass},
+      {"body_cog", &R::body_cog},
       {"fairlead_tension", &R::fairlead_tension},
       {"anchor_tension", &R::anchor_tension},
       {"touchdown", &R::touchdown},
@@ -262,6 +271,13 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       v_mot = var("motion", {t, b, dof}, "m or rad",
                   "COG displacement from t = 0 (global) and roll, pitch, yaw of R R0^T (R = Rz Ry Rx)");
       for (int c = 0; c < 5; ++c) v_comp[c] = var(comp_names[c], {t, b, dof}, "N or N m", comp_what[c]);
+    }
+    const bool masses = r.mass_schedules && r.body_mass.size() == nt * r.bodies.size() &&
+                        r.body_cog.size() == 3 * nt * r.bodies.size();
+    int v_bm = -1, v_bc = -1;
+    if (masses) {
+      v_bm = var("body_mass", {t, b}, "kg", "mass of the body (follow_transfer: along the cargo transfer)");
+      v_bc = var("body_cog", {t, b, xyz}, "m", "centre of gravity minus position (the reference point), body axes");
     }
     if (gauges) {
       v_px = var("point_x", {pt}, "m", "wave gauge x");
@@ -357,6 +373,10 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       const std::vector<double>* comp[5] = {&r.excitation_force, &r.radiation_force, &r.hydrostatic_force, &r.drift_force,
                                             &r.viscous_force};
       for (int c = 0; c < 5; ++c) nc.put(v_comp[c], *comp[c]);
+    }
+    if (masses) {
+      nc.put(v_bm, r.body_mass);
+      nc.put(v_bc, r.body_cog);
     }
     if (gauges) {
       std::vector<double> x, y;

@@ -10,6 +10,7 @@
 // them; a record filled by hand with the body and joint histories only has none). The budget:
 // d(kinetic + potential)/dt =
 // power_non_conservative (mbd/force.hpp; docs/multibody.md, "Energy and power").
+// Mass schedules (`follow_transfer`): body_mass (time, body) and body_cog (time, body, xyz).
 // Mooring lines (docs/design/INTERFACES.md "Time domain", the model's mooring::MooringLine
 // elements in model order): dim line (names) with line_length, line_elements, line_mbl;
 // fairlead_tension, anchor_tension, touchdown (arc length from the anchor of the touchdown
@@ -57,6 +58,11 @@ struct SimulationRecord {
   bool floating = false;
   std::vector<double> motion;
   std::vector<double> excitation_force, radiation_force, hydrostatic_force, drift_force, viscous_force;
+  /// Bodies whose mass follows a schedule (mbd/mass_schedule.hpp: `follow_transfer`): when the
+  /// model has one, body_mass (time, body, kg) and body_cog (time, body, xyz: centre of gravity
+  /// − the body's reference point `position`, body axes, m) of every body.
+  bool mass_schedules = false;
+  std::vector<double> body_mass, body_cog;
   /// Wave gauges (x, y) and η there (time, point), filled by the caller (study) after append().
   std::vector<Eigen::Vector2d> points;
   std::vector<double> wave_elevation;

@@ -122,6 +122,19 @@ void Model::validate() const {
         Eigen::LLT<Eigen::MatrixXd>(blk.matrix).info() != Eigen::Success)
       throw std::invalid_argument("mass block: matrix must be symmetric positive definite");
   }
+  std::vector<int> scheduled(bodies.size(), 0);
+  for (const auto& ms : mass_schedules) {
+    if (!ms) throw std::invalid_argument("a mass schedule is null");
+    for (int b : ms->bodies()) {
+      if (b < 0 || b >= n) throw std::invalid_argument("mass schedule '" + ms->name() + "': body index out of range");
+      if (scheduled[static_cast<std::size_t>(b)]++)
+        throw std::invalid_argument("mass schedule '" + ms->name() + "': body '" + bodies[static_cast<std::size_t>(b)].name +
+                                    "' follows two schedules");
+      if (!in_block[static_cast<std::size_t>(b)])
+        throw std::invalid_argument("mass schedule '" + ms->name() + "': body '" + bodies[static_cast<std::size_t>(b)].name +
+                                    "' is in no mass block (only the bodies of a block may change mass)");
+    }
+  }
 }
 
 }  // namespace abreast::mbd

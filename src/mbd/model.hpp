@@ -11,6 +11,7 @@
 
 #include "mbd/curve.hpp"
 #include "mbd/force.hpp"
+#include "mbd/mass_schedule.hpp"
 #include "mbd/math.hpp"
 
 namespace abreast::mbd {
@@ -112,6 +113,9 @@ struct Model {
   /// constant and can be shared). In the simulator's element list they come after `forces`.
   std::vector<std::shared_ptr<const Force>> elements;
   std::vector<MassBlock> mass_blocks;
+  /// Time-varying mass properties (mass_schedule.hpp): each body in at most one, and in a
+  /// mass block. Empty: every mass is constant (the simulator's arithmetic is then unchanged).
+  std::vector<std::shared_ptr<const MassSchedule>> mass_schedules;
 
   /// Names of all force elements in the simulator's order: `forces`, then `elements`.
   std::vector<std::string> force_element_names() const;

@@ -46,16 +46,28 @@ Simulator::Simulator(Model model, StepOptions options) : model_(std::move(model)
     const Body& body = model_.bodies[b];
     data_.bodies[b] = {body.position, body.orientation.normalized(), body.velocity, body.angular_velocity};
     inertia_inv_B_[b] = body.inertia.inverse();
+    props_.push_back({body.mass, Vec3::Zero(), body.inertia, 0.0, 0.0});
     const Mat3 R = data_.bodies[b].orientation.toRotationMatrix();
     data_.angular_momentum[b] = R * body.inertia * R.transpose() * body.angular_velocity;
   }
   // Mass groups: the coupled blocks, then one group per remaining rigid body.
   body_group_.assign(nb, -1);
   body_local_.assign(nb, 0);
+  scheduled_.assign(nb, 0);
+  for (const auto& ms : model_.mass_schedules) {
+    for (int b : ms->bodies()) scheduled_[static_cast<std::size_t>(b)] = 1;
+    schedule_out_.emplace_back(ms->bodies().size());
+  }
   for (const MassBlock& blk : model_.mass_blocks) {
     Group g;
     g.bodies = blk.bodies;
     g.coupled = true;
+    g.block = static_cast<int>(groups_.size());
+    for (int b : blk.bodies) g.scheduled = g.scheduled || scheduled_[static_cast<std::size_t>(b)];
+    if (g.scheduled) {
+      g.factor = Eigen::LDLT<Eigen::MatrixXd>(blk.matrix.rows());
+      g.identity = Eigen::MatrixXd::Identity(blk.matrix.rows(), blk.matrix.cols());
+    }
     g.M = blk.matrix;
     g.Minv = blk.matrix.ldlt().solve(Eigen::MatrixXd::Identity(blk.matrix.rows(), blk.matrix.cols()));
     for (std::size_t i = 0; i < g.bodies.size(); ++i) {
@@ -108,6 +120,50 @@ Simulator::Simulator(Model model, StepOptions options) : model_(std::move(model)
   data_.row_lambda.assign(nr, 0.0);
   data_.row_kin.assign(nr, RowKinematics{});
   data_.step_poses = pose_k_;
+  apply_mass_schedules();
+}
+
+void Simulator::apply_mass_schedules() {
+  // mass_schedule.hpp: the properties at data_.time, then M = M_block + Σ [R(m, c, I) − R(m₀, 0, I₀)].
+  if (model_.mass_schedules.empty()) return;
+  for (std::size_t k = 0; k < model_.mass_schedules.size(); ++k) {
+    const MassSchedule& ms = *model_.mass_schedules[k];
+    std::vector<BodyMassProperties>& out = schedule_out_[k];
+    ms.evaluate(data_.time, out);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const BodyMassProperties& p = out[i];
+      if (!(p.mass > 0) || !std::isfinite(p.mass) || !p.center.allFinite() || !p.inertia.allFinite() ||
+          !std::isfinite(p.free_surface_x) || !std::isfinite(p.free_surface_y))
+        throw std::runtime_error(fmt::format("mass schedule '{}': body '{}' at t = {} s has mass {} kg (expected finite "
+                                             "properties, mass > 0)",
+                                             ms.name(), model_.bodies[static_cast<std::size_t>(ms.bodies()[i])].name,
+                                             data_.time, p.mass));
+      props_[static_cast<std::size_t>(ms.bodies()[i])] = p;
+    }
+  }
+  const auto rigid = [](double m, const Vec3& c, const Mat3& I, Eigen::Ref<Eigen::MatrixXd> out, double sign) {
+    const Mat3 S = skew(c);
+    out.topLeftCorner<3, 3>() += sign * m * Mat3::Identity();
+    out.topRightCorner<3, 3>() -= sign * m * S;
+    out.bottomLeftCorner<3, 3>() += sign * m * S;
+    out.bottomRightCorner<3, 3>() += sign * (I + m * (c.squaredNorm() * Mat3::Identity() - c * c.transpose()));
+  };
+  for (Group& g : groups_) {
+    if (!g.scheduled) continue;
+    g.M = model_.mass_blocks[static_cast<std::size_t>(g.block)].matrix;
+    for (std::size_t i = 0; i < g.bodies.size(); ++i) {
+      const auto b = static_cast<std::size_t>(g.bodies[i]);
+      if (!scheduled_[b]) continue;
+      auto blk = g.M.block<6, 6>(static_cast<Eigen::Index>(6 * i), static_cast<Eigen::Index>(6 * i));
+      rigid(model_.bodies[b].mass, Vec3::Zero(), model_.bodies[b].inertia, blk, -1.0);
+      rigid(props_[b].mass, props_[b].center, props_[b].inertia, blk, 1.0);
+    }
+    g.factor.compute(g.M);
+    if (g.factor.info() != Eigen::Success || !(g.factor.vectorD().minCoeff() > 0))
+      throw std::runtime_error(fmt::format("mass schedule: the mass block of body '{}' is not positive definite at t = {} s",
+                                           model_.bodies[static_cast<std::size_t>(g.bodies[0])].name, data_.time));
+    g.Minv = g.factor.solve(g.identity);
+  }
 }
 
 void Simulator::save_rows() {
@@ -135,6 +191,7 @@ void Simulator::set_data(const SimulationData& d) {
     rows_[r].kin = d.row_kin[r];
   }
   std::copy(d.step_poses.begin(), d.step_poses.end(), pose_k_.begin());
+  apply_mass_schedules();
 }
 
 namespace {
@@ -384,15 +441,25 @@ ForceState Simulator::current_state() const {
 
 void Simulator::accumulate_forces() {
   f_.setZero();
-  for (std::size_t b = 0; b < data_.bodies.size(); ++b)
-    f_.segment<3>(dof_address_[b]) += model_.bodies[b].mass * model_.gravity;
+  for (std::size_t b = 0; b < data_.bodies.size(); ++b) {
+    f_.segment<3>(dof_address_[b]) += props_[b].mass * model_.gravity;
+    if (!scheduled_[b]) continue;
+    // The weight at the current centre of gravity, and the free-surface shift of the liquids'
+    // weight for the rotation (φ, θ) from the initial orientation (mass_schedule.hpp).
+    const BodyMassProperties& p = props_[b];
+    const Eigen::AngleAxisd turn(data_.bodies[b].orientation * model_.bodies[b].orientation.conjugate());
+    const Vec3 rot = turn.angle() * turn.axis();
+    const double g = -model_.gravity.z();
+    f_.segment<3>(dof_address_[b] + 3) += (pose_k_[b].R * p.center).cross(p.mass * model_.gravity) +
+                                          Vec3(g * p.free_surface_x * rot.x(), g * p.free_surface_y * rot.y(), 0.0);
+  }
   for (const Group& g : groups_) {
     if (!g.coupled) continue;
     for (int b : g.bodies) {
       const auto bi = static_cast<std::size_t>(b);
       const Mat3& R = pose_k_[bi].R;
       const Vec3& w = data_.bodies[bi].angular_velocity;
-      f_.segment<3>(dof_address_[bi] + 3) -= w.cross(R * model_.bodies[bi].inertia * R.transpose() * w);
+      f_.segment<3>(dof_address_[bi] + 3) -= w.cross(R * props_[bi].inertia * R.transpose() * w);
     }
   }
   const ForceState s(data_.time, pose_k_, data_.bodies);
@@ -589,6 +656,7 @@ void Simulator::step() {
   data_.time += h;
   ++data_.steps;
   save_rows();
+  apply_mass_schedules();
   if (data_.elements.size() > 0) {
     const ForceState s = current_state();
     for (std::size_t e = 0; e < data_.elements.size(); ++e) data_.elements[e]->advance(s, h);
@@ -652,7 +720,7 @@ void Simulator::integrate(double h) {
 Vec3 Simulator::angular_momentum(int b) const {
   const BodyState& s = data_.bodies[static_cast<std::size_t>(b)];
   const Mat3 R = s.orientation.toRotationMatrix();
-  return R * model_.bodies[static_cast<std::size_t>(b)].inertia * R.transpose() * s.angular_velocity;
+  return R * props_[static_cast<std::size_t>(b)].inertia * R.transpose() * s.angular_velocity;
 }
 
 double Simulator::row_multiplier(int j, int i) const {
@@ -703,7 +771,11 @@ double Simulator::kinetic_energy() const {
 
 double Simulator::potential_energy() const {
   double V = 0.0;
-  for (std::size_t b = 0; b < data_.bodies.size(); ++b) V -= model_.bodies[b].mass * model_.gravity.dot(data_.bodies[b].position);
+  for (std::size_t b = 0; b < data_.bodies.size(); ++b) {
+    Vec3 x = data_.bodies[b].position;
+    if (scheduled_[b]) x += data_.bodies[b].orientation * props_[b].center;
+    V -= props_[b].mass * model_.gravity.dot(x);
+  }
   const ForceState s = current_state();
   for (std::size_t e = 0; e < data_.elements.size(); ++e) V += data_.elements[e]->potential_energy(s);
   return V;

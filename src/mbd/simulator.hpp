@@ -16,6 +16,7 @@
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <Eigen/Dense>
 
 #include "mbd/constraints.hpp"
 #include "mbd/force.hpp"
@@ -131,6 +132,12 @@ class Simulator {
   /// Multiplier λ of each row of joint j at the last step (N or N·m).
   double row_multiplier(int j, int i) const;
 
+  /// Body b's mass properties at the current time (mass_schedule.hpp; a body without a
+  /// schedule: its model mass and inertia, centre at its reference point).
+  const BodyMassProperties& mass_properties(int b) const { return props_[static_cast<std::size_t>(b)]; }
+  /// Whether body b follows a mass schedule.
+  bool has_mass_schedule(int b) const { return scheduled_[static_cast<std::size_t>(b)] != 0; }
+
   /// ½ vᵀ M v over all bodies (coupled blocks included) and the masses force elements own
   /// (Force::kinetic_energy: mooring lines), J.
   double kinetic_energy() const;
@@ -144,6 +151,10 @@ class Simulator {
   struct Group {                // bodies sharing one mass matrix
     std::vector<int> bodies;
     bool coupled = false;       // a MassBlock (constant) or one rigid body (recomputed)
+    int block = -1;             // its MassBlock
+    bool scheduled = false;     // a body of it follows a mass schedule: M, Minv rebuilt at each step
+    Eigen::LDLT<Eigen::MatrixXd> factor;  // of M (scheduled groups)
+    Eigen::MatrixXd identity;   // (6n × 6n), the right-hand side giving Minv
     Eigen::MatrixXd M, Minv;    // (6n × 6n)
     Eigen::VectorXd p, rhs, v;  // scratch (6n)
   };
@@ -192,11 +203,15 @@ class Simulator {
   const Pose& pose_of(const std::vector<Pose>& poses, int b) const;
   const Quat& quat_of(const std::vector<Quat>& quats, int b) const;
   ForceState current_state() const;  // at state_, poses in scratch_poses_
+  void apply_mass_schedules();       // props_, M and Minv of the scheduled groups at data_.time
 
   Model model_;
   StepOptions options_;
   SimulationData data_;
   std::vector<Mat3> inertia_inv_B_;  // body axes
+  std::vector<BodyMassProperties> props_;  // per body, at data_.time
+  std::vector<int> scheduled_;       // per body: follows a mass schedule
+  std::vector<std::vector<BodyMassProperties>> schedule_out_;  // per schedule, scratch
   std::vector<int> body_group_, body_local_;
   std::vector<Group> groups_;
   std::vector<JointAnchors> anchors_;

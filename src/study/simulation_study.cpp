@@ -100,6 +100,8 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
     m.drift = r.drift_used;
     s.warnings.insert(s.warnings.end(), r.warnings.begin(), r.warnings.end());
   }
+  for (const auto& ms : sc.model.mass_schedules)  // follow_transfer (mbd/mass_schedule.hpp)
+    for (int b : ms->bodies()) m.follow_transfer.push_back(sc.model.bodies[static_cast<std::size_t>(b)].name + ": " + ms->name());
   if (sc.mooring) {
     m.n_lines = static_cast<int>(sc.mooring->lines.size());
     for (const auto& l : sc.mooring->lines) {

@@ -89,6 +89,7 @@ std::string simulation_json(const SimulationSummary& m) {
     o.number("state_space_passivity_margin", m.state_space_passivity_margin);
     o.integer("wave_components", m.wave_components).number("wave_variance", m.wave_variance).boolean("drift", m.drift);
   }
+  if (!m.follow_transfer.empty()) o.texts("follow_transfer", m.follow_transfer);
   if (m.n_lines > 0) o.integer("n_lines", m.n_lines).integer("line_contact_failures", m.line_contact_failures);
   return o.str(2);
 }

@@ -104,6 +104,9 @@ struct SimulationSummary {
   int wave_components = 0;
   double wave_variance = 0.0;          ///< m²
   bool drift = false;
+  /// Bodies whose mass follows a cargo transfer (`loading: {follow_transfer: true}`), one
+  /// "BODY: what it follows" each (empty: none).
+  std::vector<std::string> follow_transfer;
   // Mooring lines (with `lines`; n_lines = 0 otherwise).
   int n_lines = 0;
   long line_contact_failures = 0;      ///< line steps whose seabed contact set had not settled (all lines)

@@ -52,7 +52,7 @@ gtest_discover_tests(test_plot_simulation PROPERTIES LABELS validation FIXTURES_
 # the frequency-domain natural periods, irregular seas against `abreast stats`, passivity and
 # energy, the pair's coupling against the 12×12 frequency-domain solution, bad input (the
 # built binary), and a run resumed from a copy of its data.
-foreach(t decay irregular energy coupling bad_input restart mooring)
+foreach(t decay irregular energy coupling bad_input restart mooring transfer)
   add_executable(test_floating_${t} ${CMAKE_CURRENT_LIST_DIR}/test_floating_${t}.cpp)
   target_compile_options(test_floating_${t} PRIVATE ${ABREAST_WARNINGS})
   target_include_directories(test_floating_${t} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
