@@ -7,7 +7,11 @@
 // The Simulator is the compiled model (constant after set-up) plus scratch; everything a step
 // changes is in one copyable SimulationData (data(), set_data()). Force elements are
 // mbd::Force objects (force.hpp): the model's `forces` (built-in kinds by value) converted at
-// set-up, then clones of its `elements`.
+// set-up, then clones of its `elements`. The model's mass schedules (mass_schedule.hpp:
+// mass that changes with time, e.g. a cargo transfer) are the one documented exception to a
+// constant compiled model: evaluated after every step (and at set-up and set_data) at the
+// data's time, they rebuild the mass block they touch — a function of time alone, so a
+// checkpoint needs nothing more; without one the step's arithmetic is unchanged.
 #pragma once
 
 #include <memory>

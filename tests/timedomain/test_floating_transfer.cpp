@@ -181,7 +181,7 @@ TEST(FloatingTransfer, QuasiStaticHeaveAndHeelFollowLinearHydrostaticsAndTheStab
   // linear: φ²/2 relative (5.2e-4 here), plus the decay's remainder (2e-4).
   EXPECT_NEAR(r.roll.back(), end.roll, (0.5 * end.roll * end.roll + 2e-4) * std::abs(end.roll))
       << r.roll.back() << " vs " << end.roll;
-  RecordProperty("heave_end_vs_linear", std::to_string(r.z.back() / end.z - 1));
+  RecordProperty("heave_end_vs_linear", fmt::format("{:.3g}", r.z.back() / end.z - 1));
   RecordProperty("roll_end_vs_linear", std::to_string(r.roll.back() / end.roll - 1));
   // The stability module's nonlinear equilibrium of the final condition.
   const auto eq = abreast::stability::equilibrium(*ship.hull, lc_end, kRho);
