@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "io/force_yaml.hpp"
 #include "io/loading_yaml.hpp"
+#include "io/scenario_arms.hpp"
 #include "io/scenario_floating.hpp"
 #include "io/scenario_mooring.hpp"
 #include "io/yaml_util.hpp"
@@ -132,7 +133,9 @@ struct Parser {
                              "the loading condition's mass and inertia, or these keys without loading");
         std::optional<double> rho;
         if (hydro_body) rho = floating->database.rho;
-        const LoadedCondition lc = read_loading(y, loading, ctx + ".loading", rho);
+        const LoadedCondition lc = read_loading(y, loading, ctx + ".loading", rho, {"follow_transfer"});
+        if (auto ms = follow_transfer(y, loading, ctx + ".loading", lc, static_cast<int>(i), hydro_body))
+          model.mass_schedules.push_back(std::move(ms));
         if (hydro_body && std::abs(lc.properties.mass - b.mass) > 1e-9 * b.mass)
           throw InputError(y.where(loading), fmt::format("the loading condition of {}.loading has {:.10g} kg, the database's "
                                                          "body {:.10g} kg",
@@ -190,6 +193,7 @@ struct Parser {
     if (!list.IsDefined() || list.IsNull()) return;
     y.expect_sequence(list, "joints");
     std::set<std::string> names;
+    for (const auto& j : model.joints) names.insert(j.name);  // the loading arms' joints
     for (std::size_t i = 0; i < list.size(); ++i) {
       const YAML::Node n = list[i];
       const std::string ctx = item("joints", i);
@@ -296,13 +300,14 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.text = text;
   y.check_keys(y.root(), "the scenario", {"simulation", "bodies", "joints", "forces", "mass_blocks", "environment",
                                           "hydrodynamics", "waves", "output_points", "line_types", "seabed", "current",
-                                          "lines", "line_settle"});
+                                          "lines", "line_settle", "loading_arms"});
   Parser p{y, s.model};
   p.simulation(s);
   // The water first: floating bodies take their defaults from the database.
   std::shared_ptr<FloatingScenario> floating = parse_hydrodynamics(y);
   p.floating = floating.get();
   p.bodies();
+  s.arms = parse_loading_arms(y, s);  // bodies and joints of the arms (io/scenario_arms.hpp)
   p.joints();
   p.forces();
   p.mass_blocks();

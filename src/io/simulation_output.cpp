@@ -36,6 +36,7 @@ SimulationRecord::SimulationRecord(const mbd::Model& model) {
   for (const auto& j : model.joints) joints.push_back(j.name);
   force_elements = model.force_element_names();
   for (const auto& e : model.elements) floating = floating || component_of(e->type()) >= 0;
+  mass_schedules = !model.mass_schedules.empty();
   // Mooring lines: the simulator's elements are the model's forces, then its elements.
   for (std::size_t i = 0; i < model.elements.size(); ++i) {
     const auto* line = dynamic_cast<const mooring::MooringLine*>(model.elements[i].get());
@@ -92,6 +93,12 @@ void SimulationRecord::append(const mbd::Simulator& sim) {
   }
   power_conservative.push_back(pc);
   power_non_conservative.push_back(pn);
+  if (mass_schedules)
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const mbd::BodyMassProperties& p = sim.mass_properties(static_cast<int>(b));
+      body_mass.push_back(p.mass);
+      push3(body_cog, p.center);
+    }
   for (std::size_t l = 0; l < lines.size(); ++l) {
     const auto& line = dynamic_cast<const mooring::MooringLine&>(sim.element(line_element_[l]));
     // Before the first step the line has no multipliers: its outputs at t = 0 are given.
@@ -170,6 +177,8 @@ const std::vector<RecordSeries>& record_series() {
       {"drift_force", &R::drift_force},
       {"viscous_force", &R::viscous_force},
       {"wave_elevation", &R::wave_elevation},
+      {"body_mass", &R::body_mass},
+      {"body_cog", &R::body_cog},
       {"fairlead_tension", &R::fairlead_tension},
       {"anchor_tension", &R::anchor_tension},
       {"touchdown", &R::touchdown},
@@ -178,6 +187,7 @@ const std::vector<RecordSeries>& record_series() {
       {"anchor_force", &R::anchor_force},
       {"node_position", &R::node_position},
       {"element_tension", &R::element_tension},
+      {"arm_angles", &R::arm_angles},
   };
   return series;
 }
@@ -263,6 +273,13 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
                   "COG displacement from t = 0 (global) and roll, pitch, yaw of R R0^T (R = Rz Ry Rx)");
       for (int c = 0; c < 5; ++c) v_comp[c] = var(comp_names[c], {t, b, dof}, "N or N m", comp_what[c]);
     }
+    const bool masses = r.mass_schedules && r.body_mass.size() == nt * r.bodies.size() &&
+                        r.body_cog.size() == 3 * nt * r.bodies.size();
+    int v_bm = -1, v_bc = -1;
+    if (masses) {
+      v_bm = var("body_mass", {t, b}, "kg", "mass of the body (follow_transfer: along the cargo transfer)");
+      v_bc = var("body_cog", {t, b, xyz}, "m", "centre of gravity minus position (the reference point), body axes");
+    }
     if (gauges) {
       v_px = var("point_x", {pt}, "m", "wave gauge x");
       v_py = var("point_y", {pt}, "m", "wave gauge y");
@@ -328,7 +345,36 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       nc.put_attribute(NetcdfFile::kGlobal, "warnings", warnings);
       nc.put_attribute(NetcdfFile::kGlobal, "n_warnings", static_cast<int>(attr.warnings.size()));
     }
+    const std::size_t na = r.arms.size();
+    const bool arms = na > 0 && r.arm_angles.size() == nt * na * 3 && r.arm_limits.size() == na * 12 &&
+                      r.arm_time_beyond_alarm.size() == na * 3 && r.arm_time_beyond_disconnect.size() == na * 3 &&
+                      r.arm_first_disconnect_time.size() == na;
+    int v_arm = -1, v_aa = -1, v_alim = -1, v_aang = -1, v_alname = -1, v_ata = -1, v_atd = -1, v_afd = -1;
+    if (arms) {  // loading arms (docs/loading_arms.md)
+      const int ar = nc.define_dimension("arm", na);
+      const int aa = nc.define_dimension("arm_angle", 3);
+      const int al = nc.define_dimension("arm_limit", 4);
+      v_arm = nc.define_string("arm", {ar});
+      v_aang = nc.define_string("arm_angle", {aa});
+      v_alname = nc.define_string("arm_limit", {al});
+      v_aa = var("arm_angles", {t, ar, aa}, "rad",
+                 "slew from the initial heading, inboard arm from the vertical, outboard: angle between the arms");
+      v_alim = var("arm_limits", {ar, aa, al}, "rad", "operating envelope: alarm and disconnection bands");
+      v_ata = var("arm_time_beyond_alarm", {ar, aa}, "s", "time the angle spent outside its alarm band");
+      v_atd = var("arm_time_beyond_disconnect", {ar, aa}, "s", "time the angle spent outside its disconnection band");
+      v_afd = var("arm_first_disconnect_time", {ar}, "s", "first time any angle left its disconnection band (NaN: never)");
+    }
     nc.put(v_time, r.time);
+    if (arms) {
+      nc.put(v_arm, r.arms);
+      nc.put(v_aang, std::vector<std::string>{"slew", "inboard", "outboard"});
+      nc.put(v_alname, std::vector<std::string>{"alarm_lo", "alarm_hi", "disconnect_lo", "disconnect_hi"});
+      nc.put(v_aa, r.arm_angles);
+      nc.put(v_alim, r.arm_limits);
+      nc.put(v_ata, r.arm_time_beyond_alarm);
+      nc.put(v_atd, r.arm_time_beyond_disconnect);
+      nc.put(v_afd, r.arm_first_disconnect_time);
+    }
     nc.put(v_body, r.bodies);
     nc.put(v_joint, r.joints);
     nc.put(v_xyz, std::vector<std::string>{"x", "y", "z"});
@@ -357,6 +403,10 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       const std::vector<double>* comp[5] = {&r.excitation_force, &r.radiation_force, &r.hydrostatic_force, &r.drift_force,
                                             &r.viscous_force};
       for (int c = 0; c < 5; ++c) nc.put(v_comp[c], *comp[c]);
+    }
+    if (masses) {
+      nc.put(v_bm, r.body_mass);
+      nc.put(v_bc, r.body_cog);
     }
     if (gauges) {
       std::vector<double> x, y;

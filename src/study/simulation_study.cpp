@@ -16,6 +16,7 @@
 #include "io/checkpoint.hpp"
 #include "mbd/simulator.hpp"
 #include "study/run_answers.hpp"
+#include "study/arm_envelope.hpp"
 
 namespace abreast::study {
 namespace {
@@ -101,6 +102,8 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
     m.drift = r.drift_used;
     s.warnings.insert(s.warnings.end(), r.warnings.begin(), r.warnings.end());
   }
+  for (const auto& ms : sc.model.mass_schedules)  // follow_transfer (mbd/mass_schedule.hpp)
+    for (int b : ms->bodies()) m.follow_transfer.push_back(sc.model.bodies[static_cast<std::size_t>(b)].name + ": " + ms->name());
   if (sc.mooring) {
     m.n_lines = static_cast<int>(sc.mooring->lines.size());
     for (const auto& l : sc.mooring->lines) {
@@ -111,9 +114,11 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
                                          l.name, sc.mooring->settle_max_time, sc.mooring->settle_speed_tolerance));
     }
   }
-  // One record: the simulator's state plus the wave gauges.
+  if (sc.arms) set_up_arms(*sc.arms, result.record);
+  // One record: the simulator's state plus the wave gauges (and the loading arms' angles).
   const auto append = [&] {
     result.record.append(*sim);
+    if (sc.arms) record_arm_angles(*sc.arms, *sim, result.record);
     if (sc.floating)
       for (const auto& p : sc.floating->output_points)
         result.record.wave_elevation.push_back(sc.floating->elevation(p.x(), p.y(), sim->time()));
@@ -261,6 +266,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   }
   if (progress && n_steps == 0) progress(total, total, "t = 0 s");
   m.n_records = static_cast<int>(record.time.size());
+  if (sc.arms) arm_envelope(*sc.arms, record, m);
   m.active_set_failures = sim->active_set_failures();
   if (sc.mooring)
     for (const auto& l : sc.mooring->lines) {
