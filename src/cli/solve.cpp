@@ -1,4 +1,4 @@
-// `abreast solve CASE.yaml [-o OUT.nc] [--quiet] [--json]`: the frequency-domain run. Reads
+// `abreast solve CASE.yaml [-o OUT.nc] [--set KEY=VALUE ...] [--quiet] [--json]`: the frequency-domain run. Reads
 // the case, runs the study (study/frequency_study.hpp: BEM per frequency, motions,
 // free-surface elevation, drift), prints progress and the physics warnings on stderr and
 // writes the results in Capytaine's NetCDF layout atomically, the warnings and the run
@@ -21,11 +21,14 @@ namespace {
 
 struct Args {
   std::string case_file, output;
+  std::vector<std::string> sets;
   bool quiet = false, json = false;
 };
 
 void run(const Args& a) {
-  const io::FrequencyCase c = io::read_frequency_case(a.case_file);
+  std::vector<io::YamlOverride> overrides;
+  for (const auto& s : a.sets) overrides.push_back(io::parse_override(s));
+  const io::FrequencyCase c = io::read_frequency_case(a.case_file, overrides);
   const std::string output =
       a.output.empty() ? std::filesystem::path(a.case_file).replace_extension(".nc").string() : a.output;
   Progress progress("abreast solve", a.quiet);
@@ -52,6 +55,8 @@ void setup(CLI::App& app) {
   auto* cmd = app.add_subcommand("solve", "Frequency-domain BEM: added mass, damping, excitation for N bodies");
   cmd->add_option("case", a->case_file, "Case file (YAML, see docs/design/INTERFACES.md)")->required();
   cmd->add_option("-o,--output", a->output, "Results file (NetCDF; default CASE.nc)");
+  cmd->add_option("--set", a->sets, "KEY=VALUE: override a dotted key of the case (headings_deg=[0,90]); VALUE is YAML")
+      ->allow_extra_args(false);
   cmd->add_flag("-q,--quiet", a->quiet, "No progress or summary on stderr");
   cmd->add_flag("--json", a->json, "Print the run summary (docs/interfaces.md) as one JSON object on stdout");
   cmd->callback([a] { run(*a); });

@@ -35,6 +35,10 @@ struct Database {
   std::string symmetry_used;  ///< "none", "x = 0", "y = 0", "x = 0 and y = 0"
   std::string lids;           ///< per body "NAME: on|off (reason)", joined by "; "
   double wall_time_s = std::numeric_limits<double>::quiet_NaN();  ///< s, the study without the file output
+  /// What the database was built from (study/scenario_runs.hpp: the case text, its meshes'
+  /// and loading files' content, the abreast version): the global attribute `inputs_digest`,
+  /// written when not empty (a database a scenario's `hydrodynamics.case` built); "" when absent.
+  std::string inputs_digest;
 
   // Bodies and DOFs.
   std::vector<std::string> body_names;

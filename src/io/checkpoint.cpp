@@ -19,15 +19,6 @@ namespace {
 constexpr int kFormat = 1;
 constexpr const char* kTitle = "abreast simulation checkpoint";
 
-std::string file_digest(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return "unreadable";
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  const std::string b = bytes.str();
-  return fmt::format("{} bytes, hash {:016x}", b.size(), std::hash<std::string_view>{}(b));
-}
-
 // 1-based line of the first difference between two texts.
 long first_differing_line(const std::string& a, const std::string& b) {
   long line = 1;
@@ -39,6 +30,15 @@ long first_differing_line(const std::string& a, const std::string& b) {
 }
 
 }  // namespace
+
+std::string file_digest(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return "unreadable";
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  const std::string b = bytes.str();
+  return fmt::format("{} bytes, hash {:016x}", b.size(), std::hash<std::string_view>{}(b));
+}
 
 std::string scenario_inputs_digest(const Scenario& sc) {
   return sc.floating ? file_digest(sc.floating->database_file) : std::string();

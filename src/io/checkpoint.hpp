@@ -47,6 +47,8 @@ struct Checkpoint {
 /// without one. The hash is std::hash of the bytes (64 bits): it tells
 /// files apart, it is not a cryptographic check.
 std::string scenario_inputs_digest(const Scenario& scenario);
+/// "N bytes, hash H" of a file's bytes (std::hash, 64 bits), "unreadable" when it cannot be read.
+std::string file_digest(const std::string& path);
 
 /// Writes the checkpoint and the record so far to `path`, atomically.
 /// @throws std::runtime_error on a NetCDF failure, InputError for a missing directory.

@@ -172,6 +172,7 @@ void write_netcdf(const Dataset& d, const std::filesystem::path& path) {
       f.put_attribute(G, "lids", d.lids);
       f.put_attribute(G, "wall_time_s", d.wall_time_s);
     }
+    if (!d.inputs_digest.empty()) f.put_attribute(G, "inputs_digest", d.inputs_digest);
     for (std::size_t b = 0; b < d.body_names.size(); ++b) {
       const auto& p = d.body_positions[b];
       const auto& c = d.body_centers_of_gravity[b];
@@ -409,6 +410,7 @@ Dataset read_netcdf(const std::filesystem::path& path) {
   d.water_depth = r.doubles("water_depth", 1)[0];
   d.case_file = r.text_attribute("case_file");
   d.case_text = r.text_attribute("case");
+  d.inputs_digest = r.text_attribute("inputs_digest");  // "" when absent
   d.formulation = r.text_attribute("formulation");
   d.precision = r.text_attribute("precision");
   int np = 0;

@@ -256,8 +256,9 @@ const std::array<std::string, 6>& dof_names() {
   return names;
 }
 
-FrequencyCase parse_frequency_case(const std::string& text, const std::string& file) {
-  const YamlReader y(text, file);
+FrequencyCase parse_frequency_case(const std::string& text, const std::string& file,
+                                   const std::vector<YamlOverride>& overrides) {
+  const YamlReader y(text, file, overrides);
   const YAML::Node& root = y.root();
   y.expect_map(root, "the top level");
   y.check_keys(root, "the top level",
@@ -266,7 +267,7 @@ FrequencyCase parse_frequency_case(const std::string& text, const std::string& f
                 "external_damping", "drift"});
   FrequencyCase c;
   c.file = file;
-  c.text = text;
+  c.text = text + overrides_text(overrides);
   const std::filesystem::path base = std::filesystem::path(file).parent_path();
 
   if (const YAML::Node env = y.optional(root, "environment"); env) {
@@ -527,12 +528,12 @@ std::vector<bool> free_motion_dofs(const FrequencyCase& c) {
   return free;
 }
 
-FrequencyCase read_frequency_case(const std::filesystem::path& path) {
+FrequencyCase read_frequency_case(const std::filesystem::path& path, const std::vector<YamlOverride>& overrides) {
   std::ifstream in(path);
   if (!in) throw InputError(path.string(), "cannot open file", "an existing readable case file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return parse_frequency_case(ss.str(), path.string());
+  return parse_frequency_case(ss.str(), path.string(), overrides);
 }
 
 }  // namespace abreast::io

@@ -16,6 +16,7 @@
 
 #include "bem/solver.hpp"
 #include "io/loading_yaml.hpp"
+#include "io/yaml_util.hpp"
 
 namespace abreast::io {
 
@@ -87,10 +88,13 @@ struct FrequencyCase {
   std::optional<DriftCase> drift;                    ///< empty: no drift forces
 };
 
-/// Parses a case file. Throws InputError (file:line: what (expected what)).
-FrequencyCase read_frequency_case(const std::filesystem::path& path);
+/// Parses a case file, with `overrides` (`abreast solve --set`, io/yaml_util.hpp) applied
+/// first; FrequencyCase::text then ends with their overrides_text(). Throws InputError
+/// (file:line: what (expected what); "--set KEY: ..." for an overridden value).
+FrequencyCase read_frequency_case(const std::filesystem::path& path, const std::vector<YamlOverride>& overrides = {});
 /// Parses case text; `file` names it in messages and resolves relative mesh paths.
-FrequencyCase parse_frequency_case(const std::string& text, const std::string& file);
+FrequencyCase parse_frequency_case(const std::string& text, const std::string& file,
+                                   const std::vector<YamlOverride>& overrides = {});
 
 /// C_ext (6N × 6N): the per-body blocks plus the top-level matrix (zero when none).
 Eigen::MatrixXd total_external_stiffness(const FrequencyCase& c);

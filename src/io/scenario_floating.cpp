@@ -78,8 +78,11 @@ std::shared_ptr<FloatingScenario> parse_hydrodynamics(const YamlReader& y) {
   if (!h.IsDefined() || h.IsNull()) return nullptr;
   const std::string ctx = "hydrodynamics";
   y.expect_map(h, ctx);
-  y.check_keys(h, ctx, {"database", "radiation", "memory", "drift", "added_mass_infinite", "state_space_tolerance",
+  y.check_keys(h, ctx, {"database", "case", "radiation", "memory", "drift", "added_mass_infinite", "state_space_tolerance",
                         "state_space_max_order"});
+  // `case:` (the frequency-domain case the database is built from) is study::prepare_database's:
+  // by now the database is built or reused.
+  if (const YAML::Node c = y.optional(h, "case"); c.IsDefined()) y.to_string(c, YamlReader::key_in("case", ctx));
   auto f = std::make_shared<FloatingScenario>();
   const YAML::Node dbn = y.required(h, "database", ctx);
   std::filesystem::path path = y.to_string(dbn, YamlReader::key_in("database", ctx));

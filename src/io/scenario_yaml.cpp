@@ -289,11 +289,11 @@ struct Parser {
 
 }  // namespace
 
-Scenario parse_scenario(const std::string& text, const std::string& file) {
-  const YamlReader y(text, file);
+Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<YamlOverride>& overrides) {
+  const YamlReader y(text, file, overrides);
   Scenario s;
   s.file = file;
-  s.text = text;
+  s.text = text + overrides_text(overrides);  // the overrides are part of the run's identity
   y.check_keys(y.root(), "the scenario", {"simulation", "bodies", "joints", "forces", "mass_blocks", "environment",
                                           "hydrodynamics", "waves", "output_points", "line_types", "seabed", "current",
                                           "lines", "line_settle"});
@@ -323,12 +323,12 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   return s;
 }
 
-Scenario read_scenario(const std::string& path) {
+Scenario read_scenario(const std::string& path, const std::vector<YamlOverride>& overrides) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot read the scenario file", "a readable YAML file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_scenario(text.str(), path);
+  return parse_scenario(text.str(), path, overrides);
 }
 
 }  // namespace abreast::io

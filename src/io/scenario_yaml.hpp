@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "hydro/database.hpp"
+#include "io/yaml_util.hpp"
 #include "mbd/model.hpp"
 #include "mbd/simulator.hpp"
 #include "mooring/line.hpp"
@@ -72,9 +73,11 @@ struct Scenario {
   std::shared_ptr<const MooringScenario> mooring;
 };
 
-/// Parses scenario text; `file` names it in messages.
-Scenario parse_scenario(const std::string& text, const std::string& file);
+/// Parses scenario text; `file` names it in messages. `overrides` (`abreast simulate --set`,
+/// io/yaml_util.hpp) are applied to the YAML first; Scenario::text then ends with their
+/// overrides_text(), so a checkpoint or run file of the overridden scenario is told apart.
+Scenario parse_scenario(const std::string& text, const std::string& file, const std::vector<YamlOverride>& overrides = {});
 /// Reads and parses a scenario file.
-Scenario read_scenario(const std::string& path);
+Scenario read_scenario(const std::string& path, const std::vector<YamlOverride>& overrides = {});
 
 }  // namespace abreast::io

@@ -316,6 +316,8 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
     nc.put_attribute(NetcdfFile::kGlobal, "abreast_version", std::string(ABREAST_VERSION));
     nc.put_attribute(NetcdfFile::kGlobal, "scenario", attr.scenario_file);
     nc.put_attribute(NetcdfFile::kGlobal, "time_step", attr.time_step);
+    if (!attr.scenario_identity.empty())
+      nc.put_attribute(NetcdfFile::kGlobal, "scenario_identity", attr.scenario_identity);
     nc.put_attribute(NetcdfFile::kGlobal, "integrator", std::string("SPOOK (Lacoursiere 2007), see docs/multibody.md"));
     if (!attr.summary.empty()) {
       std::string warnings;

@@ -109,6 +109,10 @@ struct OutputAttributes {
   double constraint_violation_max = 0.0; ///< m or rad, over every step
   double energy_drift_max = 0.0;         ///< J, max |E − E(0)| over every step
   std::vector<std::string> warnings;
+  /// What the run was made from (study::scenario_identity: scenario text with its overrides,
+  /// input files, abreast version): global attribute `scenario_identity` when not empty. A
+  /// sweep reuses a run file whose identity is the run's (study/scenario_runs.hpp).
+  std::string scenario_identity;
 };
 
 /// Writes the record atomically. @throws std::runtime_error on a NetCDF failure.

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 
 namespace abreast::io {
@@ -36,6 +38,94 @@ YamlReader::YamlReader(const std::string& text, std::string file) : file_(std::m
   }
 }
 
+YamlOverride parse_override(const std::string& argument, const std::string& option) {
+  const std::size_t eq = argument.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError(option + " " + argument, "no KEY=VALUE", "a dotted key, '=' and a YAML value, e.g. waves.heading_deg=90");
+  YamlOverride o;
+  o.key = argument.substr(0, eq);
+  o.value = argument.substr(eq + 1);
+  o.option = option;
+  return o;
+}
+
+std::string overrides_text(const std::vector<YamlOverride>& overrides) {
+  std::string s;
+  for (const auto& o : overrides) s += "\n# override " + o.key + "=" + o.value;
+  return s.empty() ? s : s + "\n";
+}
+
+YamlReader::YamlReader(const std::string& text, std::string file, const std::vector<YamlOverride>& overrides)
+    : YamlReader(text, std::move(file)) {
+  for (const auto& o : overrides) apply(o);
+}
+
+namespace {
+// Every node of a value (itself, and the keys and values inside it).
+void collect(const YAML::Node& n, const std::string& label, std::vector<std::pair<YAML::Node, std::string>>& out) {
+  out.emplace_back(n, label);
+  if (n.IsSequence())
+    for (const auto& c : n) collect(c, label, out);
+  else if (n.IsMap())
+    for (const auto& kv : n) collect(kv.first, label, out), collect(kv.second, label, out);
+}
+}  // namespace
+
+void YamlReader::apply(const YamlOverride& o) {
+  const std::string label = o.where();
+  YAML::Node value;
+  try {
+    value = YAML::Load(o.value);
+  } catch (const YAML::Exception& e) {
+    throw InputError(label, "YAML syntax error in '" + o.value + "': " + e.msg, "a YAML scalar or flow value");
+  }
+  std::vector<std::string> parts;
+  std::string part;
+  std::stringstream ss(o.key);
+  while (std::getline(ss, part, '.')) parts.push_back(part);
+  if (!o.key.empty() && o.key.back() == '.') parts.emplace_back();
+  for (const auto& p : parts)
+    if (p.empty()) throw InputError(label, "empty key in '" + o.key + "'", "a dotted key path, e.g. waves.heading_deg");
+  // Walk down to the parent of the leaf: every step must exist.
+  YAML::Node node = root_;
+  std::string path = file_;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& k = parts[i];
+    const bool leaf = i + 1 == parts.size();
+    YAML::Node next;
+    if (node.IsSequence()) {
+      char* end = nullptr;
+      const long idx = std::strtol(k.c_str(), &end, 10);
+      if (*end != '\0' || idx < 0 || static_cast<std::size_t>(idx) >= node.size())
+        throw InputError(label, fmt::format("'{}' is not an item of {} (a list of {})", k, path, node.size()),
+                         fmt::format("an index 0 to {}", node.size() == 0 ? 0 : node.size() - 1));
+      next = node[static_cast<std::size_t>(idx)];
+      if (leaf) {
+        node[static_cast<std::size_t>(idx)] = value;
+        collect(node[static_cast<std::size_t>(idx)], label, overridden_);
+        return;
+      }
+    } else if (node.IsMap() || (node.IsNull() && i == 0)) {
+      const YAML::Node& view = node;  // const: looking up does not add the key
+      const YAML::Node existing = view[k];
+      if (leaf) {
+        node[k] = value;
+        collect(node[k], label, overridden_);
+        return;
+      }
+      if (!existing.IsDefined() || existing.IsNull())
+        throw InputError(label, fmt::format("no key '{}' in {}", k, path),
+                         "a key path that is in the file (only its last key may be new)");
+      next = node[k];
+    } else {
+      throw InputError(label, fmt::format("{} is a value, not a map or a list, so it has no '{}'", path, k),
+                       "a key path that is in the file (only its last key may be new)");
+    }
+    path = (i == 0 ? "" : path + ".") + k;
+    node.reset(next);
+  }
+}
+
 YamlReader YamlReader::from_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "cannot read the file", "a readable YAML file");
@@ -45,6 +135,8 @@ YamlReader YamlReader::from_file(const std::string& path) {
 }
 
 std::string YamlReader::where(const YAML::Node& node) const {
+  for (const auto& [n, label] : overridden_)
+    if (n.is(node)) return label;
   const YAML::Mark m = node.Mark();
   return file_line(file_, m.line >= 0 ? m.line + 1 : 0);
 }

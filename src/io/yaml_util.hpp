@@ -3,6 +3,13 @@
 // what)" with the line of the offending node (YAML::Mark, 1-based here) and its key path,
 // e.g. "arm.yaml:14: unknown key 'stiffnes' in forces[0] (expected one of: type, ...)".
 // Generic: used by the multibody scenario and the frequency-domain case parsers.
+// Command-line overrides (`abreast simulate|solve --set KEY=VALUE`, `--sweep`): a YamlOverride
+// replaces (or adds, as a new leaf of an existing map) the node at a dotted key path
+// ("waves.heading_deg", "lines.3.pretension": a number indexes a list, 0-based) by VALUE
+// parsed as YAML (a scalar or a flow collection, "[0, 0, -9.8]"). A path through a missing
+// key, a list index out of range or a scalar is an InputError naming the argument
+// ("--set lines.9.pretension: ..."). The reader built with overrides reports the nodes they
+// put in as "--set KEY" (where()), not as a line of the file.
 #pragma once
 
 #include <array>
@@ -15,16 +22,35 @@
 
 namespace abreast::io {
 
+/// One `--set KEY=VALUE` (or `--sweep KEY=...` value): `option` names it in messages.
+struct YamlOverride {
+  std::string key;    ///< dotted path, "waves.heading_deg"
+  std::string value;  ///< YAML text of the new value
+  std::string option = "--set";
+  /// "--set waves.heading_deg": where the reader locates errors in the value.
+  std::string where() const { return option + " " + key; }
+};
+
+/// Splits "KEY=VALUE" given to `option`; InputError (naming the option) without '=' or key.
+YamlOverride parse_override(const std::string& argument, const std::string& option = "--set");
+
+/// Text that identifies a list of overrides ("" when empty): a scenario's or case's text is
+/// followed by it where the run's identity is recorded (checkpoint, run file, database).
+std::string overrides_text(const std::vector<YamlOverride>& overrides);
+
 class YamlReader {
  public:
   /// Parses `text`; `file` names it in messages. @throws InputError on a syntax error.
   YamlReader(const std::string& text, std::string file);
+  /// Parses `text`, then applies `overrides` in order. @throws InputError for a syntax error
+  /// (file line or override) or a key path that is not there.
+  YamlReader(const std::string& text, std::string file, const std::vector<YamlOverride>& overrides);
   /// Reads and parses a file. @throws InputError if it cannot be read or parsed.
   static YamlReader from_file(const std::string& path);
 
   const YAML::Node& root() const { return root_; }
   const std::string& file() const { return file_; }
-  /// "FILE:LINE" of a node.
+  /// "FILE:LINE" of a node; "--set KEY" for a node an override put in (or inside one).
   std::string where(const YAML::Node& node) const;
 
   /// Throws unless `node` is a map; `context` names it ("bodies[0]", "the top level").
@@ -62,8 +88,10 @@ class YamlReader {
   static std::string key_in(const std::string& key, const std::string& context);
 
  private:
+  void apply(const YamlOverride& o);
   YAML::Node root_;
   std::string file_;
+  std::vector<std::pair<YAML::Node, std::string>> overridden_;  // node, "--set KEY"
 };
 
 }  // namespace abreast::io
