@@ -111,6 +111,8 @@ void YamlReader::apply(const YamlOverride& o) {
       if (leaf) {
         node[k] = value;
         collect(node[k], label, overridden_);
+        for (const auto& kv : node)  // the key too: "unknown key" of a new leaf names the argument
+          if (kv.first.IsScalar() && kv.first.Scalar() == k) overridden_.emplace_back(kv.first, label);
         return;
       }
       if (!existing.IsDefined() || existing.IsNull())

@@ -25,3 +25,9 @@ target_link_libraries(test_checkpoint_floating PRIVATE abreast_study GTest::gmoc
 add_dependencies(test_checkpoint_floating abreast)
 gtest_discover_tests(test_checkpoint_floating PROPERTIES LABELS validation FIXTURES_REQUIRED timedomain_databases
   DISCOVERY_TIMEOUT 60)
+
+# Runs of a scenario file (issue 14, the reference job: src/study/scenario_runs.hpp): --set
+# overrides, the hydrodynamic database built from `hydrodynamics.case` or reused, sweeps and
+# their table, resumed.
+abreast_test(test_scenario_runs unit ${CMAKE_CURRENT_LIST_DIR}/test_scenario_runs.cpp DEPS abreast_study GTest::gmock)
+add_dependencies(test_scenario_runs abreast)
