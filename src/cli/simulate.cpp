@@ -38,17 +38,21 @@ struct Args {
   bool resume = false, quiet = false, json = false;
 };
 
-// The database of `hydrodynamics.case`, built (with the frequency study's progress) or reused.
-void prepare_database(const Args& a, const std::vector<io::YamlOverride>& overrides) {
-  Progress progress("simulate: database", a.quiet);
-  const study::DatabaseAction d = study::prepare_database(a.scenario, overrides, progress.callback());
+// What study::prepare_database did, on stderr (after the frequency study's progress, if built).
+void report_database(const study::DatabaseAction& d, Progress& progress, bool quiet) {
   if (d.kind == study::DatabaseAction::Kind::built) progress.finish();
-  if (a.quiet) return;
+  if (quiet) return;
   if (d.kind == study::DatabaseAction::Kind::built)
     std::cerr << fmt::format("simulate: wrote hydrodynamic database {} from {} ({})\n", d.database_file, d.case_file,
                              d.reason);
   else if (d.kind == study::DatabaseAction::Kind::reused)
     std::cerr << fmt::format("simulate: reusing hydrodynamic database {} (inputs unchanged)\n", d.database_file);
+}
+
+// The database of `hydrodynamics.case`, built (with the frequency study's progress) or reused.
+void prepare_database(const Args& a, const std::vector<io::YamlOverride>& overrides) {
+  Progress progress("simulate: database", a.quiet);
+  report_database(study::prepare_database(a.scenario, overrides, progress.callback()), progress, a.quiet);
 }
 
 void run_sweep(const Args& a, const std::vector<io::YamlOverride>& overrides) {
@@ -67,6 +71,12 @@ void run_sweep(const Args& a, const std::vector<io::YamlOverride>& overrides) {
     if (!a.quiet) std::cerr << "simulate: " << m << "\n";
   };
   cb.database_progress = database.callback();
+  bool reported = false;  // "reusing" once, each build
+  cb.database_done = [&](const study::DatabaseAction& d) {
+    if (d.kind == study::DatabaseAction::Kind::built || (d.kind == study::DatabaseAction::Kind::reused && !reported))
+      report_database(d, database, a.quiet);
+    reported = reported || d.kind != study::DatabaseAction::Kind::none;
+  };
   cb.run_progress = [&](const study::SweepRun& r) {
     progress = std::make_unique<Progress>(fmt::format("simulate: run {}/{}", r.index + 1, r.count), a.quiet);
     return progress->callback();

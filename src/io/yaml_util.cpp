@@ -137,8 +137,8 @@ YamlReader YamlReader::from_file(const std::string& path) {
 }
 
 std::string YamlReader::where(const YAML::Node& node) const {
-  for (const auto& [n, label] : overridden_)
-    if (n.is(node)) return label;
+  for (auto it = overridden_.rbegin(); it != overridden_.rend(); ++it)  // the last override of a key wins
+    if (it->first.is(node)) return it->second;
   const YAML::Mark m = node.Mark();
   return file_line(file_, m.line >= 0 ? m.line + 1 : 0);
 }

@@ -248,7 +248,6 @@ SweepResult run_sweep(const std::string& scenario_file, const std::vector<io::Ya
   result.columns.push_back("termination");
   const std::size_t fixed_columns = result.columns.size();
   std::map<std::string, std::size_t> column;  // quantity.statistic → index
-  bool database_logged = false;
   for (int i = 0; i < count; ++i) {
     SweepRun run;
     run.index = i;
@@ -270,11 +269,7 @@ SweepResult run_sweep(const std::string& scenario_file, const std::vector<io::Ya
       values += (values.empty() ? "" : ", ") + o.key + "=" + o.value;
     }
     const DatabaseAction d = prepare_database(scenario_file, overrides, cb.database_progress);
-    if (d.kind == DatabaseAction::Kind::built)
-      log(fmt::format("built hydrodynamic database {} from {} ({})", d.database_file, d.case_file, d.reason));
-    else if (d.kind == DatabaseAction::Kind::reused && !database_logged)
-      log(fmt::format("reusing hydrodynamic database {} (inputs unchanged)", d.database_file));
-    database_logged = database_logged || d.kind != DatabaseAction::Kind::none;
+    if (cb.database_done) cb.database_done(d);
     const std::string identity = scenario_identity(scenario_file, overrides);
     if (std::filesystem::exists(run.output)) {
       try {

@@ -97,8 +97,9 @@ struct SweepRun {
 };
 
 struct SweepCallbacks {
-  std::function<void(const std::string& message)> log;         ///< "run 2/4 ..." lines, database builds
+  std::function<void(const std::string& message)> log;         ///< "run 2/4 ..." lines
   ProgressCallback database_progress;                          ///< a database build
+  std::function<void(const DatabaseAction&)> database_done;    ///< after each run's prepare_database
   std::function<ProgressCallback(const SweepRun&)> run_progress;  ///< a run's simulation
   std::function<void(const SweepRun&, const SimulationResult*)> run_done;  ///< null when reused
 };

@@ -3,7 +3,7 @@
 //  - --set: a dotted key replaces a value or adds a leaf to an existing map, list items by
 //    index; a path that is not in the file is refused naming the argument; a bad overridden
 //    value is located at "--set KEY"; the overrides are part of the scenario text a checkpoint
-//    checks.
+//    checks; `abreast solve --set` on a case likewise.
 //  - hydrodynamics.case: the first run builds the database (the same coefficients as
 //    `abreast solve` on the case), the second reuses it (the file is untouched and the log says
 //    so), one frequency more rebuilds it; a damaged or unrelated file is refused and left alone.
@@ -168,6 +168,21 @@ TEST(Overrides, SetOnTheCommandLine) {
   EXPECT_FALSE(std::filesystem::exists(dir.path / "q.nc"));
 }
 
+TEST(Overrides, SolveTakesThemToo) {
+  ScratchDir dir("runs_set_solve");
+  write(dir.path / "case.yaml", kCase);
+  const auto r = run_abreast("solve case.yaml -o one.nc --quiet --set headings_deg=[90] --set 'frequencies=[2.0, 3.0]'", dir.path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const io::Dataset d = io::read_netcdf(dir.path / "one.nc");
+  EXPECT_EQ(d.omegas, (std::vector<double>{2.0, 3.0}));
+  ASSERT_EQ(d.headings.size(), 1u);
+  EXPECT_EQ(d.headings[0], M_PI / 2);
+  EXPECT_EQ(d.case_text, std::string(kCase) + "\n# override headings_deg=[90]\n# override frequencies=[2.0, 3.0]\n");
+  const auto bad = run_abreast("solve case.yaml -o two.nc --set bodies.0.mesh.box.panel_size=-1", dir.path);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("abreast: error: --set bodies.0.mesh.box.panel_size: panel_size = -1 in bodies[0].mesh.box"));
+}
+
 TEST(RunQuantities, JointForceIsTheMagnitudeOfTheFilesJointForce) {
   ScratchDir dir("runs_quantities");
   write(dir.path / "p.yaml", kPendulum);
@@ -271,7 +286,7 @@ TEST(Sweep, RunsEqualSingleRunsAndAResumedSweepWritesTheSameTable) {
   const std::string sweep = "simulate scen.yaml --sweep waves.heading_deg=0,90 --sweep waves.seed=1,2 -o sw";
   const auto r = run_abreast(sweep, dir.path);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.err, HasSubstr("simulate: built hydrodynamic database"));
+  EXPECT_THAT(r.err, HasSubstr("simulate: wrote hydrodynamic database cache.nc from case.yaml (no file)\n"));
   EXPECT_THAT(r.err, HasSubstr("simulate: run 4/4 (waves.heading_deg=90, waves.seed=2)\n"));
   EXPECT_THAT(r.err, HasSubstr("simulate: wrote sw/sweep.csv (4 runs: 4 computed, 0 reused"));
   const std::string table = slurp(dir.path / "sw/sweep.csv");
