@@ -130,6 +130,9 @@ struct SimulationResults {
   double constraint_violation_max = 0.0;      ///< m or rad, over every step (not only the records)
   double energy_drift_max = 0.0;              ///< J, max |E − E(0)| over every step
   std::vector<std::string> warnings;          ///< physics warnings of the run
+  /// What the run was made from (scenario text, database file, abreast version): the file's
+  /// attribute `scenario_identity` (docs/design/INTERFACES.md "Runs of a scenario"); "" writes none.
+  std::string scenario_identity;
 };
 
 /// Runs the scenario for its duration (or until the state is no longer finite:

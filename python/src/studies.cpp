@@ -22,6 +22,7 @@
 #include "io/scenario_yaml.hpp"
 #include "io/simulation_output.hpp"
 #include "study/frequency_study.hpp"
+#include "study/scenario_runs.hpp"
 #include "study/simulation_study.hpp"
 
 namespace abreast::python {
@@ -85,7 +86,8 @@ void register_studies(py::module_& m) {
         {
           py::gil_scoped_release release;
           const study::SimulationResult r = study::run_simulation(sc, options, progress_of(progress));
-          const io::OutputAttributes attributes = study::output_attributes(kind == "file" ? value : source, r.summary);
+          io::OutputAttributes attributes = study::output_attributes(kind == "file" ? value : source, r.summary);
+          attributes.scenario_identity = study::scenario_identity(sc);  // as `abreast simulate` writes it
           io::write_simulation(output, r.record, attributes);
           warnings = r.summary.warnings;
         }

@@ -204,6 +204,7 @@ void write_simulation(const SimulationResults& r, const std::filesystem::path& p
   attr.constraint_violation_max = r.constraint_violation_max;
   attr.energy_drift_max = r.energy_drift_max;
   attr.warnings = r.warnings;
+  attr.scenario_identity = r.scenario_identity;
   io::write_simulation(path, rec, attr);
 }
 

@@ -12,6 +12,7 @@
 #include "api/scenario_impl.hpp"
 #include "io/frequency_case.hpp"
 #include "study/frequency_study.hpp"
+#include "study/scenario_runs.hpp"
 #include "study/simulation_study.hpp"
 
 namespace abreast {
@@ -140,6 +141,7 @@ SimulationResults run_simulation(const Scenario& scenario, const RunOptions& opt
   out.wall_time_s = attr.wall_time_s;
   out.constraint_violation_max = attr.constraint_violation_max;
   out.energy_drift_max = attr.energy_drift_max;
+  out.scenario_identity = study::scenario_identity(sc);  // as `abreast simulate` writes it
   out.warnings = attr.warnings;
   return out;
 }
