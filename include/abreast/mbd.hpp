@@ -146,6 +146,9 @@ struct SimulationResults {
   double answers_start_time = 0.0, answers_end_time = 0.0;  ///< s
   std::vector<Statistic> statistics;
   std::vector<Fatigue> fatigue;
+  /// What the run was made from (scenario text, database file, abreast version): the file's
+  /// attribute `scenario_identity` (docs/design/INTERFACES.md "Runs of a scenario"); "" writes none.
+  std::string scenario_identity;
 };
 
 /// Runs the scenario for its duration (or until the state is no longer finite:

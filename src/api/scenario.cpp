@@ -212,6 +212,7 @@ void write_simulation(const SimulationResults& r, const std::filesystem::path& p
   for (const auto& f : r.fatigue)
     attr.answers.fatigue.push_back({f.quantity, f.item, f.tn_curve, f.mbl, f.M, f.K, f.mean_ratio, f.cycles, f.damage,
                                     f.damage_per_hour});
+  attr.scenario_identity = r.scenario_identity;
   io::write_simulation(path, rec, attr);
 }
 

@@ -128,6 +128,10 @@ struct OutputAttributes {
   std::vector<std::string> warnings;
   /// Statistics and fatigue of the run (study/run_answers.hpp), written when not empty.
   RunAnswers answers;
+  /// What the run was made from (study::scenario_identity: scenario text with its overrides,
+  /// input files, abreast version): global attribute `scenario_identity` when not empty. A
+  /// sweep reuses a run file whose identity is the run's (study/scenario_runs.hpp).
+  std::string scenario_identity;
 };
 
 /// Writes the record atomically. @throws std::runtime_error on a NetCDF failure.
