@@ -12,13 +12,40 @@
 #include "io/loading_yaml.hpp"
 #include "io/stability_case.hpp"
 #include "io/yaml_util.hpp"
+#include "mesh/clip.hpp"
 #include "mesh/mesh_io.hpp"
+#include "mesh/ship_hull.hpp"
 #include "stability/loading.hpp"
 
 namespace abreast::io {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// The generated ship hull has quadrilaterals collapsed at the stem, stern and keel lines (two or
+// more coincident corners, or collinear ones on the centreline): a quad with three distinct corners becomes a triangle, fewer are
+// dropped (zero area), so that the BEM sees only panels of finite area.
+mesh::Mesh without_collapsed_panels(const mesh::Mesh& m) {
+  std::vector<mesh::Face> faces;
+  for (int i = 0; i < m.n_panels(); ++i) {
+    const mesh::Face& f = m.face(i);
+    mesh::Face g{mesh::kNoVertex, mesh::kNoVertex, mesh::kNoVertex, mesh::kNoVertex};
+    int n = 0;
+    for (int k = 0; k < m.face_size(i); ++k) {
+      const mesh::Vec3& p = m.vertex(f[static_cast<std::size_t>(k)]);
+      bool seen = false;
+      for (int j = 0; j < n; ++j) seen = seen || (m.vertex(g[static_cast<std::size_t>(j)]) - p).norm() < 1e-9;
+      if (!seen) g[static_cast<std::size_t>(n++)] = f[static_cast<std::size_t>(k)];
+    }
+    if (n < 3) continue;
+    mesh::Vec3 a = mesh::Vec3::Zero();  // twice the vector area
+    for (int j = 1; j + 1 < n; ++j)
+      a += (m.vertex(g[static_cast<std::size_t>(j)]) - m.vertex(g[0]))
+               .cross(m.vertex(g[static_cast<std::size_t>(j + 1)]) - m.vertex(g[0]));
+    if (a.norm() > 1e-12 * m.bounding_diagonal() * m.bounding_diagonal()) faces.push_back(g);
+  }
+  return mesh::Mesh(m.vertices(), std::move(faces), {}, m.name());
+}
 
 MeshSource parse_mesh(const YamlReader& y, const YAML::Node& node, const std::string& ctx,
                       const std::filesystem::path& base) {
@@ -27,14 +54,14 @@ MeshSource parse_mesh(const YamlReader& y, const YAML::Node& node, const std::st
   m.where = y.where(node);
   if (node.size() != 1) {
     throw InputError(y.where(node), ctx + " has " + std::to_string(node.size()) + " entries",
-                     "exactly one of: box, cylinder, sphere, wigley, file");
+                     "exactly one of: box, cylinder, sphere, wigley, ship, file");
   }
   // The key names the kind; YAML allows any node as a key ({[a]: 1}), so check it is text.
   const YAML::Node key = node.begin()->first;
   if (!key.IsScalar()) {
     const char* found = key.IsSequence() ? "a list" : key.IsMap() ? "a map" : "empty";
     throw InputError(y.where(key), std::string("the key of ") + ctx + " is " + found,
-                     "one of: box, cylinder, sphere, wigley, file");
+                     "one of: box, cylinder, sphere, wigley, ship, file");
   }
   const std::string kind = key.Scalar();
   const YAML::Node v = node.begin()->second;
@@ -46,6 +73,41 @@ MeshSource parse_mesh(const YamlReader& y, const YAML::Node& node, const std::st
     return m;
   }
   y.expect_map(v, sub);
+  if (kind == "ship") {
+    // The hull form of `abreast mesh ship` (mesh/ship_hull.hpp) in `stations` intervals along x
+    // and `girth` panels round the half-section, origin on the waterline at midship (z = 0 at
+    // the draft), clipped at the free surface: the wetted hull (added for the reference job).
+    y.check_keys(v, sub, {"length", "beam", "depth", "draft", "block_coefficient", "bilge_radius",
+                          "parallel_midbody", "entrance", "transom", "stations", "girth"});
+    mesh::ShipForm f;
+    f.length = y.required_double(v, "length", sub);
+    f.beam = y.required_double(v, "beam", sub);
+    f.depth = y.required_double(v, "depth", sub);
+    f.draft = y.required_double(v, "draft", sub);
+    f.block_coefficient = y.required_double(v, "block_coefficient", sub);
+    f.bilge_radius = y.optional_double(v, "bilge_radius", sub, 0.0);
+    f.parallel_midbody = y.optional_double(v, "parallel_midbody", sub, f.parallel_midbody);
+    f.entrance = y.optional_double(v, "entrance", sub, f.entrance);
+    f.transom = y.optional_double(v, "transom", sub, f.transom);
+    const auto count = [&](const char* key, int fallback) {
+      const double c = y.optional_double(v, key, sub, fallback);
+      if (!(c >= 1 && c <= 100000 && c == std::floor(c)))
+        throw InputError(y.where(v[key]), fmt::format("{} = {} in {}", key, c, sub), "a whole number of panels");
+      return static_cast<int>(c);
+    };
+    const int stations = count("stations", 120), girth = count("girth", 40);
+    try {
+      mesh::Mesh hull = mesh::make_ship_hull(f, stations, girth);
+      std::vector<mesh::Vec3> pts = hull.vertices();
+      for (auto& p : pts) p.z() -= f.draft;
+      m.mesh = without_collapsed_panels(
+          mesh::clip_at_free_surface(without_collapsed_panels(mesh::Mesh(std::move(pts), hull.faces(), {}, hull.name()))));
+    } catch (const std::invalid_argument& e) {
+      throw InputError(y.where(v), std::string(e.what()) + " in " + sub, "a hull form abreast mesh ship can build");
+    }
+    m.kind = MeshSource::Kind::mesh;
+    return m;
+  }
   if (kind == "box") {
     m.kind = MeshSource::Kind::box;
     y.check_keys(v, sub, {"length", "beam", "draft", "panel_size", "grading"});
@@ -71,7 +133,7 @@ MeshSource parse_mesh(const YamlReader& y, const YAML::Node& node, const std::st
     m.draft = y.required_double(v, "draft", sub);
   } else {
     throw InputError(y.where(node), "unknown mesh kind '" + kind + "' in " + ctx,
-                     "one of: box, cylinder, sphere, wigley, file");
+                     "one of: box, cylinder, sphere, wigley, ship, file");
   }
   m.panel_size = y.required_double(v, "panel_size", sub);
   for (const auto& [name, value] : {std::pair{"length", m.length}, {"beam", m.beam}, {"draft", m.draft},

@@ -111,9 +111,9 @@ TEST(FrequencyCase, BadValues) {
 TEST(FrequencyCase, MeshKindThatIsNotText) {
   const std::string mesh = "mesh: {box: {length: 2.47, beam: 0.6, draft: 0.1, panel_size: 0.05}}\n    position: [0.0, -0.36";
   EXPECT_EQ(error_of(replace(kTwoBarges, mesh, "mesh: {[box]: 1}\n    position: [0.0, -0.36")),
-            "case.yaml:4: the key of bodies[0].mesh is a list (expected one of: box, cylinder, sphere, wigley, file)");
+            "case.yaml:4: the key of bodies[0].mesh is a list (expected one of: box, cylinder, sphere, wigley, ship, file)");
   EXPECT_EQ(error_of(replace(kTwoBarges, mesh, "mesh: {{a: 1}: 1}\n    position: [0.0, -0.36")),
-            "case.yaml:4: the key of bodies[0].mesh is a map (expected one of: box, cylinder, sphere, wigley, file)");
+            "case.yaml:4: the key of bodies[0].mesh is a map (expected one of: box, cylinder, sphere, wigley, ship, file)");
 }
 
 TEST(FrequencyCase, MissingKey) {
