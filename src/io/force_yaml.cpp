@@ -16,8 +16,8 @@ const std::vector<ForceTypeInfo>& force_types() {
   // The one list to extend when adding a force type (docs/multibody.md).
   static const std::vector<ForceTypeInfo> types = {
       {"spring", two_point_keys({"stiffness", "damping", "rest_length", "compliant"}), parse_spring},
-      {"hawser", two_point_keys({"curve", "damping", "rest_length"}), parse_hawser},
-      {"fender", two_point_keys({"curve", "damping", "normal"}), parse_fender},
+      {"hawser", two_point_keys({"curve", "damping", "rest_length", "pretension"}), parse_hawser},
+      {"fender", two_point_keys({"curve", "damping", "normal", "preload"}), parse_fender},
       {"constant", {"body", "point", "point_body", "force", "moment"}, parse_constant},
       {"tabulated", {"body", "point", "point_body", "time", "force", "moment"}, parse_tabulated},
       {"linear", {"bodies", "stiffness", "damping"}, parse_linear},

@@ -4,6 +4,8 @@
 // parser.
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "core/error.hpp"
 #include "io/force_yaml.hpp"
 
@@ -64,10 +66,37 @@ void parse_spring(const ForceYaml& e) {
   e.model.forces.push_back(f);
 }
 
+// A positive force key (pretension, preload), N; NaN when absent.
+double positive_force(const ForceYaml& e, const char* key, const char* what) {
+  const double v = e.y.optional_double(e.node, key, e.ctx, mbd::kNaN);
+  if (!std::isnan(v) && !(v > 0.0))
+    throw InputError(e.y.where(e.node[key]), "key '" + std::string(key) + "' in " + e.ctx + " is not positive", what);
+  return v;
+}
+
+// The global position at t = 0 of a point given globally or in the body's axes.
+Vec3 global_point(const mbd::Model& m, int body, const Vec3& p, bool body_axes) {
+  if (body == mbd::kGround || !body_axes) return p;
+  const mbd::Body& b = m.bodies[static_cast<std::size_t>(body)];
+  return b.position + b.orientation.toRotationMatrix() * p;
+}
+
 void parse_hawser(const ForceYaml& e) {
   mbd::ForceElement f = two_point(e, mbd::ForceType::hawser);
   f.rest_length = rest_length(e);
   f.curve = e.curve();
+  f.pretension = positive_force(e, "pretension", "a tension > 0 N at the initial geometry");
+  if (!std::isnan(f.pretension) && !std::isnan(f.rest_length))
+    throw InputError(e.y.where(e.node["pretension"]), e.ctx + " has both pretension and rest_length",
+                     "one of them (the pretension sets the rest length)");
+  if (!std::isnan(f.pretension)) {
+    try {
+      (void)f.curve.inverse(f.pretension);
+    } catch (const std::invalid_argument& x) {
+      throw InputError(e.y.where(e.node["pretension"]), "pretension of " + e.ctx + ": " + x.what(),
+                       "a tension the curve reaches");
+    }
+  }
   e.model.forces.push_back(f);
 }
 
@@ -75,6 +104,28 @@ void parse_fender(const ForceYaml& e) {
   mbd::ForceElement f = two_point(e, mbd::ForceType::fender);
   f.curve = e.curve();
   f.normal = e.unit("normal");
+  f.preload = positive_force(e, "preload", "a reaction > 0 N at the initial geometry");
+  // A fender whose point starts deeper in body1's plane than its curve was given for: a point
+  // inside the hull (or a misplaced plane), refused rather than extrapolated.
+  const Vec3 x1 = global_point(e.model, f.body1, f.point1, f.point1_body);
+  const Vec3 x2 = global_point(e.model, f.body2, f.point2, f.point2_body);
+  const Vec3 n = f.point1_body && f.body1 != mbd::kGround
+                     ? Vec3(e.model.bodies[static_cast<std::size_t>(f.body1)].orientation.toRotationMatrix() * f.normal)
+                     : f.normal;
+  const double delta0 = -n.dot(x2 - x1);
+  if (delta0 > f.curve.x_max())
+    throw InputError(e.y.where(e.node), fmt::format("fender '{}' starts {:.4g} m deep (its point2 inside the hull of "
+                                                    "body1's plane), beyond its curve's range {:.4g} m",
+                                                    f.name, delta0, f.curve.x_max()),
+                     "point2 outside the hull or within the curve's deflections at t = 0");
+  if (!std::isnan(f.preload)) {
+    try {
+      (void)f.curve.inverse(f.preload);
+    } catch (const std::invalid_argument& x) {
+      throw InputError(e.y.where(e.node["preload"]), "preload of " + e.ctx + ": " + x.what(),
+                       "a reaction the curve reaches");
+    }
+  }
   e.model.forces.push_back(f);
 }
 

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "mooring/catenary.hpp"
 #include "mooring/line.hpp"
 
 namespace abreast::io {
@@ -339,7 +340,61 @@ void settle_options(const YamlReader& y, double time_step, MooringScenario& m) {
   check_steps(n);
 }
 
+// Bodies' `hull_box: {min, max}` (body axes about the COG, added for the reference job): the
+// boxes a line's catenary may not pass through below the waterline.
+struct HullBox {
+  int body = 0;
+  Vec3 lo, hi;
+};
+
+std::vector<HullBox> hull_boxes(const YamlReader& y, const mbd::Model& model) {
+  std::vector<HullBox> out;
+  const YAML::Node list = y.optional(y.root(), "bodies");
+  if (!list.IsDefined() || !list.IsSequence()) return out;
+  for (std::size_t i = 0; i < list.size() && i < model.bodies.size(); ++i) {
+    const YAML::Node h = y.optional(list[i], "hull_box");
+    if (!h.IsDefined()) continue;
+    const std::string ctx = item("bodies", i) + ".hull_box";
+    y.expect_map(h, ctx);
+    y.check_keys(h, ctx, {"min", "max"});
+    HullBox b{static_cast<int>(i), y.required_vector3(h, "min", ctx), y.required_vector3(h, "max", ctx)};
+    if (!(b.lo.array() < b.hi.array()).all())
+      throw InputError(y.where(h), ctx + ": min is not below max in every axis", "min < max (body axes about the COG)");
+    out.push_back(b);
+  }
+  return out;
+}
+
+// A line whose elastic catenary from anchor to fairlead (at t = 0, 200 points) passes through
+// a hull box below the waterline (z < 0), deeper than 1 % of the box's smallest side (the
+// fairlead itself is on the hull's surface), is refused at its `lines` entry.
+void refuse_hull_crossing(const YamlReader& y, const mbd::Model& model, const std::vector<HullBox>& boxes,
+                          const mooring::LineSpec& spec, const mbd::ForceState& s0, const YAML::Node& n) {
+  if (boxes.empty()) return;
+  std::vector<Vec3> r, dr;
+  try {
+    mooring::catenary_nodes(mooring::equivalent_catenary(spec), spec.anchor, s0.global(spec.fairlead), 200, r, dr);
+  } catch (const std::invalid_argument&) {
+    return;  // no catenary shape: the set-up's own checks say why
+  }
+  for (const HullBox& b : boxes) {
+    const mbd::Body& body = model.bodies[static_cast<std::size_t>(b.body)];
+    const mbd::Mat3 R = body.orientation.toRotationMatrix();
+    const double margin = 0.01 * (b.hi - b.lo).minCoeff();
+    for (const Vec3& p : r) {
+      if (!(p.z() < 0.0)) continue;
+      const Vec3 q = R.transpose() * (p - body.position);
+      if (((q - b.lo).array() > margin).all() && ((b.hi - q).array() > margin).all())
+        throw InputError(y.where(n), fmt::format("line '{}' passes through the hull of '{}' (its catenary from the anchor "
+                                                 "to the fairlead is inside the hull_box at [{:.1f}, {:.1f}, {:.1f}])",
+                                                 spec.name, body.name, p.x(), p.y(), p.z()),
+                         "an anchor on a bearing clear of the hulls");
+    }
+  }
+}
+
 }  // namespace
+
 
 bool has_lines(const YamlReader& y) {
   const YAML::Node n = y.optional(y.root(), "lines");
@@ -397,6 +452,7 @@ std::shared_ptr<MooringScenario> parse_mooring(const YamlReader& y, const LineWa
   const YAML::Node list = y.required(y.root(), "lines", "the scenario");
   y.expect_sequence(list, "lines");
   const InitialState initial(s.model);
+  const std::vector<HullBox> boxes = hull_boxes(y, s.model);
   std::set<std::string> names;
   for (const auto& f : s.model.force_element_names()) names.insert(f);
   for (std::size_t i = 0; i < list.size(); ++i) {
@@ -435,6 +491,8 @@ std::shared_ptr<MooringScenario> parse_mooring(const YamlReader& y, const LineWa
         throw InputError(y.where(n["pretension"]), message, expected);
       }
     }
+
+    refuse_hull_crossing(y, s.model, boxes, spec, initial.state(), n);
 
     MooringLineInfo info;
     info.name = spec.name;

@@ -15,6 +15,7 @@
 #include "io/loading_yaml.hpp"
 #include "io/scenario_floating.hpp"
 #include "io/scenario_mooring.hpp"
+#include "io/scenario_relative.hpp"
 #include "io/yaml_util.hpp"
 
 namespace abreast::io {
@@ -79,7 +80,7 @@ struct Parser {
   void simulation(Scenario& s) const {
     const YAML::Node sim = y.required(y.root(), "simulation", "the scenario");
     const std::string ctx = "simulation";
-    y.check_keys(sim, ctx, {"duration", "time_step", "output_step", "gravity", "relaxation_steps"});
+    y.check_keys(sim, ctx, {"duration", "time_step", "output_step", "gravity", "relaxation_steps", "equilibrium"});
     s.duration = y.required_double(sim, "duration", ctx);
     s.options.time_step = y.required_double(sim, "time_step", ctx);
     if (!(s.options.time_step > 0.0))
@@ -96,6 +97,33 @@ struct Parser {
     if (!(s.options.relaxation_steps > 0.125))
       throw InputError(y.where(sim["relaxation_steps"]), "key 'relaxation_steps' in simulation is too small",
                        "more than 1/8 step (SPOOK stability)");
+    if (const YAML::Node e = y.optional(sim, "equilibrium"); e.IsDefined()) equilibrium(e, s);
+  }
+
+  // simulation.equilibrium: {method: dynamic_relaxation, tolerance, hold_time, max_time, damping_time}.
+  void equilibrium(const YAML::Node& e, Scenario& s) const {
+    const std::string ctx = "simulation.equilibrium";
+    y.expect_map(e, ctx);
+    y.check_keys(e, ctx, {"method", "tolerance", "hold_time", "max_time", "damping_time"});
+    EquilibriumOptions o;
+    if (y.optional(e, "method").IsDefined()) {
+      const std::string m = y.required_string(e, "method", ctx);
+      if (m != "dynamic_relaxation")
+        throw InputError(y.where(e["method"]), "method '" + m + "' in " + ctx, "dynamic_relaxation");
+    }
+    const auto positive = [&](const char* key, double fallback, const char* what) {
+      const double v = y.optional_double(e, key, ctx, fallback);
+      if (!(v > 0.0) || !std::isfinite(v))
+        throw InputError(y.where(e[key]), "key '" + std::string(key) + "' in " + ctx + " is not positive", what);
+      return v;
+    };
+    o.tolerance = positive("tolerance", o.tolerance, "a speed > 0 m/s");
+    o.hold_time = positive("hold_time", o.hold_time, "a time > 0 s");
+    o.max_time = positive("max_time", o.max_time, "a time > 0 s");
+    o.damping_time = positive("damping_time", o.damping_time, "a time > 0 s");
+    if (o.max_time / s.options.time_step > 1e7)
+      throw InputError(y.where(e), ctx + " asks for more than 1e7 steps", "max_time / simulation.time_step <= 1e7");
+    s.equilibrium = o;
   }
 
   void bodies() const {
@@ -109,6 +137,7 @@ struct Parser {
                                        "angular_velocity"};
       if (floating) keys.insert(keys.end(), {"hydrodynamic_body", "viscous_damping"});
       keys.push_back("loading");
+      keys.push_back("hull_box");  // read by the mooring lines' crossing check (io/scenario_mooring.cpp)
       y.check_keys(n, ctx, keys);
       mbd::Body b;
       b.name = y.required_string(n, "name", ctx);
@@ -296,7 +325,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   s.text = text;
   y.check_keys(y.root(), "the scenario", {"simulation", "bodies", "joints", "forces", "mass_blocks", "environment",
                                           "hydrodynamics", "waves", "output_points", "line_types", "seabed", "current",
-                                          "lines", "line_settle"});
+                                          "lines", "line_settle", "relative_motion"});
   Parser p{y, s.model};
   p.simulation(s);
   // The water first: floating bodies take their defaults from the database.
@@ -315,6 +344,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file) {
   // Mooring lines last: they are set up at the bodies' initial state (io/scenario_mooring.hpp).
   if (has_lines(y)) s.mooring = parse_mooring(y, line_water(y, floating.get(), s.model), s);
   else refuse_line_keys(y);
+  parse_relative_motion(y, s);
   try {
     s.model.validate();
   } catch (const std::invalid_argument& e) {

@@ -59,7 +59,33 @@ struct MooringScenario {
   double setup_time_s = 0.0;            ///< wall time of the lines' set-up and settle, s
 };
 
+/// `simulation.equilibrium` (added for the reference job, study/equilibrium.hpp): the static
+/// equilibrium of the moored, connected system in calm water before the run, by dynamic
+/// relaxation (the run's own forces without the waves, plus damping M/τ on every moving body).
+struct EquilibriumOptions {
+  double tolerance = 1e-5;     ///< m/s: every body's |v| + r_g |ω| below it ...
+  double hold_time = 20.0;     ///< s ... for this long
+  double max_time = 3000.0;    ///< s of relaxation at most (then a warning)
+  double damping_time = 10.0;  ///< τ, s: the added damping D = diag(m, m, m, I) / τ
+};
+
+/// `relative_motion` (added for the reference job, io/scenario_relative.hpp): the motion of
+/// body2 relative to body1 and gap widths between them.
+struct GapStation {
+  std::string name;
+  mbd::Vec3 point1 = mbd::Vec3::Zero(), point2 = mbd::Vec3::Zero();  ///< body1 / body2 axes about the COG
+  mbd::Vec3 direction = mbd::Vec3::UnitY();                          ///< unit, body1 axes
+};
+struct RelativeMotion {
+  int body1 = 0, body2 = 0;
+  std::vector<GapStation> gaps;
+};
+
 struct Scenario {
+  /// Present with `relative_motion`.
+  std::optional<RelativeMotion> relative_motion;
+  /// Present with `simulation.equilibrium`.
+  std::optional<EquilibriumOptions> equilibrium;
   mbd::Model model;
   mbd::StepOptions options;  ///< time_step from `simulation.time_step`
   double duration = 0.0;     ///< s

@@ -215,6 +215,9 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
                       r.node_position.size() == nt * nn * 3 && r.element_tension.size() == nt * nel &&
                       r.line_length.size() == nl && r.line_mbl.size() == nl && r.line_elements.size() == nl &&
                       r.node_arc_length.size() == nn;
+    const bool rel = fl && !r.relative_body1.empty() && r.relative_motion.size() == nt * 6;
+    const bool gapw = rel && !r.gaps.empty() && r.gap_width.size() == nt * r.gaps.size();
+    const int gp = gapw ? nc.define_dimension("gap", r.gaps.size()) : -1;
     const int ln = moor ? nc.define_dimension("line", nl) : -1;
     const int nd = moor ? nc.define_dimension("node", nn) : -1;
     const int el = moor ? nc.define_dimension("element", nel) : -1;
@@ -262,6 +265,17 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       v_mot = var("motion", {t, b, dof}, "m or rad",
                   "COG displacement from t = 0 (global) and roll, pitch, yaw of R R0^T (R = Rz Ry Rx)");
       for (int c = 0; c < 5; ++c) v_comp[c] = var(comp_names[c], {t, b, dof}, "N or N m", comp_what[c]);
+    }
+    int v_rel = -1, v_gap = -1, v_gw = -1;
+    if (rel) {
+      v_rel = var("relative_motion", {t, dof}, "m or rad",
+                  "motion of the second relative_motion body minus that of the first (the Yaw column: relative yaw)");
+      nc.put_attribute(v_rel, "body1", r.relative_body1);
+      nc.put_attribute(v_rel, "body2", r.relative_body2);
+    }
+    if (gapw) {
+      v_gap = nc.define_string("gap", {gp});
+      v_gw = var("gap_width", {t, gp}, "m", "direction . (x2 - x1) of the gap station's points, moving with the bodies");
     }
     if (gauges) {
       v_px = var("point_x", {pt}, "m", "wave gauge x");
@@ -357,6 +371,11 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       const std::vector<double>* comp[5] = {&r.excitation_force, &r.radiation_force, &r.hydrostatic_force, &r.drift_force,
                                             &r.viscous_force};
       for (int c = 0; c < 5; ++c) nc.put(v_comp[c], *comp[c]);
+    }
+    if (rel) nc.put(v_rel, r.relative_motion);
+    if (gapw) {
+      nc.put(v_gap, r.gaps);
+      nc.put(v_gw, r.gap_width);
     }
     if (gauges) {
       std::vector<double> x, y;

@@ -77,6 +77,13 @@ struct SimulationRecord {
   std::vector<double> node_position;                                                // (time, node, 3)
   std::vector<double> element_tension;                                              // (time, element)
 
+  // Two bodies' relative motion (scenario `relative_motion`, io/scenario_relative.hpp), filled
+  // by the study after append(): motion(body2) − motion(body1) and the gap widths.
+  std::string relative_body1, relative_body2;  ///< empty: none
+  std::vector<double> relative_motion;         // (time, dof)
+  std::vector<std::string> gaps;               ///< gap station names
+  std::vector<double> gap_width;               // (time, gap) m
+
   explicit SimulationRecord(const mbd::Model& model);
   /// Appends the simulator's current state.
   void append(const mbd::Simulator& sim);

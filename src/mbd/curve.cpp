@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <string>
 #include <stdexcept>
 
 namespace abreast::mbd {
@@ -50,6 +52,22 @@ double Curve::integral(double x) const {
     a = b;
   }
   return x >= 0.0 ? sum : -sum;
+}
+
+double Curve::inverse(double target) const {
+  // Segments from x = 0 on (the first one holding 0, then each breakpoint), the last extended.
+  double a = 0.0;
+  for (;;) {
+    const std::size_t i = segment(a);
+    const bool last = i + 2 >= x_.size();
+    const double b = last ? std::numeric_limits<double>::infinity() : x_[i + 1];
+    const double ya = value(a), k = slope(a);
+    if (ya == target) return a;
+    if (k > 0.0 && target > ya && (last || target <= value(b))) return a + (target - ya) / k;
+    if (last) break;
+    a = b;
+  }
+  throw std::invalid_argument("the curve does not reach " + std::to_string(target) + " at any x >= 0");
 }
 
 }  // namespace abreast::mbd

@@ -21,6 +21,13 @@ class Curve {
   double slope(double x) const;
   /// ∫_0^x y dx' (the energy stored by an element with this curve), J.
   double integral(double x) const;
+  /// The smallest x ≥ 0 with y(x) = target on a segment that rises through it (the last
+  /// segment extrapolated when it rises): the elongation or deflection of a given tension or
+  /// reaction (hawser pretension, fender preload). Exact on the piecewise-linear curve.
+  /// @throws std::invalid_argument when no x ≥ 0 reaches it.
+  double inverse(double target) const;
+  /// The table's last abscissa (the end of the range the curve was given for).
+  double x_max() const { return x_.back(); }
 
  private:
   std::size_t segment(double x) const;

@@ -101,12 +101,36 @@ void SpringForce::evaluate_row(int /*i*/, const ForceState& s, RowKinematics& ro
 }
 
 // ---------------------------------------------------------------- hawser
-HawserForce::HawserForce(std::string name, Anchor a1, Anchor a2, Curve curve, double damping, double rest_length)
-    : TwoPointForce(std::move(name), a1, a2, damping, rest_length), curve_(std::move(curve)) {}
+HawserForce::HawserForce(std::string name, Anchor a1, Anchor a2, Curve curve, double damping, double rest_length,
+                         double pretension)
+    : TwoPointForce(std::move(name), a1, a2, damping, rest_length), curve_(std::move(curve)), pretension_(pretension) {}
 
 void HawserForce::validate(int n_bodies) const {
   TwoPointForce::validate(n_bodies);
   if (curve_.empty()) throw std::invalid_argument(fmt::format("force '{}': needs a curve", name()));
+  if (!std::isnan(pretension_)) {
+    if (!(pretension_ > 0.0 && std::isfinite(pretension_)))
+      throw std::invalid_argument(fmt::format("force '{}': pretension must be a finite tension > 0 N", name()));
+    if (!std::isnan(rest_length_))
+      throw std::invalid_argument(fmt::format("force '{}': pretension and rest_length both given", name()));
+  }
+}
+
+void HawserForce::setup(const ForceState& s0, double h) {
+  TwoPointForce::setup(s0, h);  // the rest length: the length at t = 0 unless given
+  if (!std::isnan(pretension_)) {
+    double e0 = 0.0;
+    try {
+      e0 = curve_.inverse(pretension_);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("force '{}': pretension {} N: {}", name(), pretension_, e.what()));
+    }
+    rest_length_ -= e0;
+    if (!(rest_length_ > 0.0))
+      throw std::invalid_argument(fmt::format("force '{}': pretension {} N needs an elongation of {} m, longer than the "
+                                              "hawser's length at t = 0",
+                                              name(), pretension_, e0));
+  }
 }
 
 double HawserForce::tension(const Geometry& g) const {
@@ -141,9 +165,10 @@ double HawserForce::non_conservative_power(const ForceState& s) const {
 }
 
 // ---------------------------------------------------------------- fender
-FenderForce::FenderForce(std::string name, Anchor a1, Anchor a2, Curve curve, double damping, const Vec3& normal)
+FenderForce::FenderForce(std::string name, Anchor a1, Anchor a2, Curve curve, double damping, const Vec3& normal,
+                         double preload)
     : Force(std::move(name), {a1.body, a2.body}), a1_(a1), a2_(a2), curve_(std::move(curve)), damping_(damping),
-      normal_(normal) {}
+      normal_(normal), preload_(preload) {}
 
 void FenderForce::validate(int n_bodies) const {
   Force::validate(n_bodies);
@@ -153,12 +178,27 @@ void FenderForce::validate(int n_bodies) const {
   if (!unit(normal_)) throw std::invalid_argument(fmt::format("force '{}': normal must be a unit vector", name()));
   if (!(damping_ >= 0.0) || !std::isfinite(damping_))
     throw std::invalid_argument(fmt::format("force '{}': damping must be finite and non-negative", name()));
+  if (!std::isnan(preload_) && !(preload_ > 0.0 && std::isfinite(preload_)))
+    throw std::invalid_argument(fmt::format("force '{}': preload must be a finite reaction > 0 N", name()));
 }
 
 void FenderForce::setup(const ForceState& s0, double /*h*/) {
   p1_B1_ = s0.in_body_axes(a1_);
   p2_B2_ = s0.in_body_axes(a2_);
   n_B1_ = a1_.body_axes ? normal_ : Vec3(s0.pose(a1_.body).R.transpose() * normal_);
+  if (!std::isnan(preload_)) {
+    double d0 = 0.0;
+    try {
+      d0 = curve_.inverse(preload_);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("force '{}': preload {} N: {}", name(), preload_, e.what()));
+    }
+    const Pose& P1 = s0.pose(a1_.body);
+    const Pose& P2 = s0.pose(a2_.body);
+    const Vec3 n = P1.R * n_B1_;
+    const Vec3 x1 = P1.c + P1.R * p1_B1_, x2 = P2.c + P2.R * p2_B2_;
+    p1_B1_ += n_B1_ * (d0 + n.dot(x2 - x1));  // the plane through x1 moved along n: δ(t = 0) = d0
+  }
 }
 
 void FenderForce::geometry(const ForceState& s, Geometry& g) const {
@@ -266,9 +306,9 @@ std::unique_ptr<Force> make_force(const ForceElement& fe) {
     case ForceType::spring:
       return std::make_unique<SpringForce>(fe.name, a1, a2, fe.stiffness, fe.damping, fe.rest_length, fe.compliant);
     case ForceType::hawser:
-      return std::make_unique<HawserForce>(fe.name, a1, a2, fe.curve, fe.damping, fe.rest_length);
+      return std::make_unique<HawserForce>(fe.name, a1, a2, fe.curve, fe.damping, fe.rest_length, fe.pretension);
     case ForceType::fender:
-      return std::make_unique<FenderForce>(fe.name, a1, a2, fe.curve, fe.damping, fe.normal);
+      return std::make_unique<FenderForce>(fe.name, a1, a2, fe.curve, fe.damping, fe.normal, fe.preload);
     case ForceType::constant:
       return std::make_unique<AppliedForce>(fe.name, a1, std::vector<double>{}, std::vector<Vec3>{fe.force},
                                             std::vector<Vec3>{fe.moment});

@@ -15,6 +15,11 @@
 //   constant / tabulated: force F (and moment M) on body1 at x1, global; tabulated: F(t),
 //            M(t) linear in t, held outside the table. No potential: their power F·v1(x1) +
 //            M·ω1 is reported as non-conservative (work put in from outside).
+// Pretension (added for the reference job): a hawser given `pretension` T0 takes the rest
+// length L0 = l(t=0) − curve⁻¹(T0) at set-up, so that it pulls T0 at the initial geometry; a
+// fender given `preload` R0 has its plane moved along n to where x2 is δ0 = curve⁻¹(R0) deep
+// at t = 0 (x1 ← x1 + (δ0 + n·(x2 − x1)) n), so that it pushes R0 there. Both exact to
+// round-off (tests/mbd/test_mbd_pretension.cpp: 1e-12 relative).
 // A compliant spring is one SPOOK distance row g = l − L0 with stiffness k and τ = c/k
 // (Lacoursière 2007): its tension is −λ of the last solve; P_c = −k e l̇ and P_nc = −(T − k e) l̇.
 // Measured (tests/mbd/test_mbd_forces.cpp): with springs, a hawser and a fender only (no
@@ -24,6 +29,7 @@
 // bit-identical histories (docs/multibody.md).
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -80,10 +86,14 @@ class SpringForce : public TwoPointForce {
 /// Tension-only rope with an elongation → tension curve.
 class HawserForce : public TwoPointForce {
  public:
-  HawserForce(std::string name, Anchor a1, Anchor a2, Curve curve, double damping, double rest_length);
+  /// @param pretension N: the rest length from the curve's inverse at t = 0 (NaN: none, then
+  /// rest_length or the length at t = 0).
+  HawserForce(std::string name, Anchor a1, Anchor a2, Curve curve, double damping, double rest_length,
+              double pretension = std::numeric_limits<double>::quiet_NaN());
   std::unique_ptr<Force> clone() const override { return std::make_unique<HawserForce>(*this); }
   std::string type() const override { return "hawser"; }
   void validate(int n_bodies) const override;
+  void setup(const ForceState& s0, double h) override;
   void add_forces(const ForceState& s, GeneralizedForce& f) override;
   double potential_energy(const ForceState& s) const override;
   double conservative_power(const ForceState& s) const override;
@@ -92,13 +102,16 @@ class HawserForce : public TwoPointForce {
  private:
   double tension(const Geometry& g) const;
   Curve curve_;
+  double pretension_;
 };
 
 /// Compression-only fender: the point x2 of body2 pushed out of body1's plane (x1, n).
 class FenderForce : public Force {
  public:
   /// @param normal outward unit normal, global at t = 0 (or body1 axes if a1 is in body axes).
-  FenderForce(std::string name, Anchor a1, Anchor a2, Curve curve, double damping, const Vec3& normal);
+  /// @param preload N: the reaction at t = 0 (the plane placed at the deflection curve⁻¹(R0); NaN: none).
+  FenderForce(std::string name, Anchor a1, Anchor a2, Curve curve, double damping, const Vec3& normal,
+              double preload = std::numeric_limits<double>::quiet_NaN());
   std::unique_ptr<Force> clone() const override { return std::make_unique<FenderForce>(*this); }
   std::string type() const override { return "fender"; }
   void validate(int n_bodies) const override;
@@ -119,6 +132,7 @@ class FenderForce : public Force {
   Curve curve_;
   double damping_;
   Vec3 normal_;
+  double preload_;
   Vec3 p1_B1_ = Vec3::Zero(), p2_B2_ = Vec3::Zero(), n_B1_ = Vec3::UnitZ();
 };
 

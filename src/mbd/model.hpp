@@ -79,6 +79,8 @@ struct ForceElement {
   double stiffness = 0.0;      ///< spring, N/m
   double damping = 0.0;        ///< spring, hawser, fender, N·s/m
   double rest_length = kNaN;   ///< spring, hawser: NaN = the length at t = 0, m
+  double pretension = kNaN;    ///< hawser: tension at t = 0, N (sets the rest length; NaN: none)
+  double preload = kNaN;       ///< fender: reaction at t = 0, N (places the plane; NaN: none)
   Curve curve;                 ///< hawser: elongation → tension; fender: deflection → reaction
   /// Fender: outward normal of the plane on body1 through point1 (unit, global at t = 0);
   /// point2 on body2 is pushed out of the plane.

@@ -15,6 +15,7 @@
 #include "core/error.hpp"
 #include "io/checkpoint.hpp"
 #include "mbd/simulator.hpp"
+#include "study/equilibrium.hpp"
 
 namespace abreast::study {
 namespace {
@@ -110,12 +111,55 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
                                          l.name, sc.mooring->settle_max_time, sc.mooring->settle_speed_tolerance));
     }
   }
-  // One record: the simulator's state plus the wave gauges.
+  // Static equilibrium in calm water before the run (study/equilibrium.hpp).
+  if (sc.equilibrium && options.resume_from.empty()) {
+    EquilibriumReport eq;
+    try {
+      eq = relax_to_equilibrium(sc, *sim);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(sc.file, e.what(), "a system that comes to rest in calm water");
+    }
+    m.equilibrium = true;
+    m.equilibrium_steps = eq.steps;
+    m.equilibrium_time = eq.time;
+    m.equilibrium_speed = eq.speed;
+    m.equilibrium_acceleration = eq.acceleration;
+    if (!eq.converged)
+      s.warnings.push_back(fmt::format("the equilibrium had not settled after max_time = {} s (body speed {:.3g} m/s, "
+                                       "tolerance {} m/s): the run starts from a state not at rest",
+                                       sc.equilibrium->max_time, eq.speed, sc.equilibrium->tolerance));
+    // The record at t = 0 takes the relaxed lines' outputs.
+    if (sc.mooring)
+      for (std::size_t l = 0; l < sc.mooring->lines.size(); ++l) {
+        const int e = static_cast<int>(sc.model.forces.size()) + sc.mooring->lines[l].element;
+        result.record.line_initial[l] = dynamic_cast<const mooring::MooringLine&>(sim->element(e)).output();
+      }
+  }
+  if (sc.relative_motion) {
+    result.record.relative_body1 = sc.model.bodies[static_cast<std::size_t>(sc.relative_motion->body1)].name;
+    result.record.relative_body2 = sc.model.bodies[static_cast<std::size_t>(sc.relative_motion->body2)].name;
+    for (const auto& g : sc.relative_motion->gaps) result.record.gaps.push_back(g.name);
+  }
+  // One record: the simulator's state plus the wave gauges and the relative motion.
   const auto append = [&] {
     result.record.append(*sim);
     if (sc.floating)
       for (const auto& p : sc.floating->output_points)
         result.record.wave_elevation.push_back(sc.floating->elevation(p.x(), p.y(), sim->time()));
+    if (sc.relative_motion) {
+      const io::RelativeMotion& rm = *sc.relative_motion;
+      io::SimulationRecord& r = result.record;
+      const std::size_t nb = r.bodies.size(), k = r.time.size() - 1;
+      if (r.motion.size() == (k + 1) * nb * 6)
+        for (int d = 0; d < 6; ++d)
+          r.relative_motion.push_back(r.motion[(k * nb + static_cast<std::size_t>(rm.body2)) * 6 + d] -
+                                      r.motion[(k * nb + static_cast<std::size_t>(rm.body1)) * 6 + d]);
+      const mbd::BodyState& s1 = sim->state()[static_cast<std::size_t>(rm.body1)];
+      const mbd::BodyState& s2 = sim->state()[static_cast<std::size_t>(rm.body2)];
+      const mbd::Mat3 R1 = s1.orientation.toRotationMatrix(), R2 = s2.orientation.toRotationMatrix();
+      for (const auto& g : rm.gaps)
+        r.gap_width.push_back((R1 * g.direction).dot((s2.position + R2 * g.point2) - (s1.position + R1 * g.point1)));
+    }
   };
   const long n_steps = std::lround(sc.duration / sc.options.time_step);
   const long every = std::max(1L, std::lround(sc.output_step / sc.options.time_step));

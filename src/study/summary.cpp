@@ -90,6 +90,10 @@ std::string simulation_json(const SimulationSummary& m) {
     o.integer("wave_components", m.wave_components).number("wave_variance", m.wave_variance).boolean("drift", m.drift);
   }
   if (m.n_lines > 0) o.integer("n_lines", m.n_lines).integer("line_contact_failures", m.line_contact_failures);
+  if (m.equilibrium) {
+    o.integer("equilibrium_steps", m.equilibrium_steps).number("equilibrium_time", m.equilibrium_time);
+    o.number("equilibrium_speed", m.equilibrium_speed).number("equilibrium_acceleration", m.equilibrium_acceleration);
+  }
   return o.str(2);
 }
 

@@ -107,6 +107,12 @@ struct SimulationSummary {
   // Mooring lines (with `lines`; n_lines = 0 otherwise).
   int n_lines = 0;
   long line_contact_failures = 0;      ///< line steps whose seabed contact set had not settled (all lines)
+  // Static equilibrium before the run (`simulation.equilibrium`, study/equilibrium.hpp).
+  bool equilibrium = false;
+  long equilibrium_steps = 0;          ///< relaxation steps
+  double equilibrium_time = 0.0;       ///< s of relaxation
+  double equilibrium_speed = 0.0;      ///< m/s, the largest body speed at its end
+  double equilibrium_acceleration = 0.0;  ///< m/s², the static residual at the rest state
 };
 
 struct Summary {

@@ -1,0 +1,100 @@
+# The reference job (issue 14): an LNG carrier alongside a spread-moored FLNG, held by hawsers
+# against floating fenders, in a JONSWAP sea. Every number and its source: docs/offloading.md.
+#   abreast simulate examples/offloading/offloading.yaml -o RUN.nc
+# Frame: x forward along both ships, y to port, z up, origin on the FLNG's waterline at midship.
+# The carrier lies to port of the FLNG (its centreline at y = 60.7 m, a 4.5 m gap between the
+# sides); the sea at 165 deg travels towards +y, so the FLNG is to windward.
+simulation:
+  duration: 600.0
+  time_step: 0.05
+  output_step: 0.5
+  gravity: [0, 0, -9.81]
+  # Static equilibrium of the moored, connected system in calm water before the waves start
+  # (study/equilibrium.hpp): lines, hawsers, fenders and hydrostatics balanced, then at rest.
+  equilibrium: {method: dynamic_relaxation, tolerance: 1.0e-5, hold_time: 20.0, max_time: 3000.0, damping_time: 10.0}
+hydrodynamics:
+  # The coarse database (abreast solve examples/offloading/bem_coarse.yaml); the production
+  # one is bem.yaml. Once build-or-reuse lands: hydrodynamics: {case: bem_coarse.yaml, database: bem_coarse.nc}.
+  database: bem_coarse.nc
+  radiation: convolution
+bodies:
+  - name: flng                      # mass, inertia, COG from the database (mass: displaced)
+    hydrodynamic_body: flng
+    hull_box: {min: [-215.0, -33.0, -24.0], max: [215.0, 33.0, 12.0]}   # body axes about the COG
+    viscous_damping:                # roll: 5 % of critical (assumed; docs/offloading.md)
+      linear: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],
+               [0, 0, 0, 9.603e9, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
+  - name: lngc
+    hydrodynamic_body: lngc
+    hull_box: {min: [-147.5, -23.2, -16.0], max: [147.5, 23.2, 10.2]}
+    viscous_damping:
+      linear: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],
+               [0, 0, 0, 1.273e9, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
+# ---- loading_arms: (to come, issue 14) four arms 5 m apart along x on the FLNG's port deck
+#      edge, centred on the carrier's midship manifold (x = 0, y = 37.5 + 23.2 = 60.7 m
+#      centreline; manifold on the carrier's deck, z = 14.7 m). arm1 ... arm4 from aft to
+#      forward at x = -7.5, -2.5, 2.5, 7.5 m.
+forces:
+  # Hawsers (tension only; wire with a synthetic tail, MBL 1.37 MN assumed): elongation (m) -> N.
+  # pretension sets each one's rest length at the initial geometry.
+  - {type: hawser, name: breast_fwd, body1: flng, point1: [135.0, 30.0, 21.0], body2: lngc, point2: [125.0, 39.5, 14.7],
+     curve: [[0.0, 0.0], [0.2, 1.0e5], [0.4, 2.5e5], [0.6, 4.5e5], [0.8, 7.0e5], [1.0, 1.0e6]], pretension: 1.0e5}
+  - {type: hawser, name: spring_fwd, body1: flng, point1: [40.0, 30.0, 21.0], body2: lngc, point2: [90.0, 39.5, 14.7],
+     curve: [[0.0, 0.0], [0.6, 1.0e5], [1.2, 2.5e5], [1.8, 4.5e5], [2.4, 7.0e5], [3.0, 1.0e6]], pretension: 1.0e5}
+  - {type: hawser, name: spring_aft, body1: flng, point1: [-40.0, 30.0, 21.0], body2: lngc, point2: [-90.0, 39.5, 14.7],
+     curve: [[0.0, 0.0], [0.6, 1.0e5], [1.2, 2.5e5], [1.8, 4.5e5], [2.4, 7.0e5], [3.0, 1.0e6]], pretension: 1.0e5}
+  - {type: hawser, name: breast_aft, body1: flng, point1: [-135.0, 30.0, 21.0], body2: lngc, point2: [-125.0, 39.5, 14.7],
+     curve: [[0.0, 0.0], [0.2, 1.0e5], [0.4, 2.5e5], [0.6, 4.5e5], [0.8, 7.0e5], [1.0, 1.0e6]], pretension: 1.0e5}
+  # Floating pneumatic fenders 4.5 m x 9.0 m (compression only): the plane is the fender's
+  # outer face on the FLNG side (y = 33 + 4.5 m, normal +y), the point on the carrier's side at
+  # the waterline. Deflection (m) -> reaction (N), rated 6 MN at 60 % (assumed shape).
+  - {type: fender, name: fender1, body1: flng, point1: [-90.0, 37.5, 0.0], body2: lngc, point2: [-90.0, 37.5, 0.0],
+     normal: [0, 1, 0], curve: &fender [[0.0, 0.0], [0.45, 5.4e5], [0.9, 1.26e6], [1.35, 2.1e6], [1.8, 3.0e6], [2.25, 4.2e6], [2.7, 6.0e6]],
+     preload: 4.0e4}
+  - {type: fender, name: fender2, body1: flng, point1: [-30.0, 37.5, 0.0], body2: lngc, point2: [-30.0, 37.5, 0.0],
+     normal: [0, 1, 0], curve: *fender, preload: 4.0e4}
+  - {type: fender, name: fender3, body1: flng, point1: [30.0, 37.5, 0.0], body2: lngc, point2: [30.0, 37.5, 0.0],
+     normal: [0, 1, 0], curve: *fender, preload: 4.0e4}
+  - {type: fender, name: fender4, body1: flng, point1: [90.0, 37.5, 0.0], body2: lngc, point2: [90.0, 37.5, 0.0],
+     normal: [0, 1, 0], curve: *fender, preload: 4.0e4}
+# Spread mooring of the FLNG: 8 chains in 4 corner groups of 2, 5 deg either side of the
+# diagonals. Studless R4 chain, 120 mm nominal: volume-equivalent diameter 1.8 d, 0.0199 d^2 kg/m,
+# EA 0.854e8 d^2 kN, MBL 0.0274 d^2 (44 - 0.08 d) kN (d in mm; DNV-OS-E302, DNV-OS-E301).
+line_types:
+  - {name: chain, diameter: 0.216, mass_per_length: 286.6, EA: 1.23e9, EI: 0.0,
+     Cd: 2.4, Ca: 1.0, Cd_axial: 1.15, Ca_axial: 0.5, mbl: 1.357e7}
+seabed: {stiffness: 1.0e6, damping: 0.0, friction: 0.0}
+line_settle: {time_step: 0.05, max_time: 600.0, speed_tolerance: 1.0e-6}
+lines:   # pretension 1.5 MN (11 % MBL): each anchor placed on its bearing at the catenary's span
+  - {name: L1, segments: [{type: chain, length: 600.0, elements: 20}], pretension: 1.5e6,
+     fairlead: {body: flng, point: [165.0, 33.0, -10.0]}, anchor: [778.0, 547.0, -150.0]}      # bearing 40
+  - {name: L2, segments: [{type: chain, length: 600.0, elements: 20}], pretension: 1.5e6,
+     fairlead: {body: flng, point: [165.0, 33.0, -10.0]}, anchor: [679.0, 646.0, -150.0]}      # bearing 50
+  - {name: L3, segments: [{type: chain, length: 600.0, elements: 20}], pretension: 1.5e6,
+     fairlead: {body: flng, point: [-165.0, 33.0, -10.0]}, anchor: [-679.0, 646.0, -150.0]}    # bearing 130
+  - {name: L4, segments: [{type: chain, length: 600.0, elements: 20}], pretension: 1.5e6,
+     fairlead: {body: flng, point: [-165.0, 33.0, -10.0]}, anchor: [-778.0, 547.0, -150.0]}    # bearing 140
+  - {name: L5, segments: [{type: chain, length: 600.0, elements: 20}], pretension: 1.5e6,
+     fairlead: {body: flng, point: [-165.0, -33.0, -10.0]}, anchor: [-778.0, -547.0, -150.0]}  # bearing 220
+  - {name: L6, segments: [{type: chain, length: 600.0, elements: 20}], pretension: 1.5e6,
+     fairlead: {body: flng, point: [-165.0, -33.0, -10.0]}, anchor: [-679.0, -646.0, -150.0]}  # bearing 230
+  - {name: L7, segments: [{type: chain, length: 600.0, elements: 20}], pretension: 1.5e6,
+     fairlead: {body: flng, point: [165.0, -33.0, -10.0]}, anchor: [679.0, -646.0, -150.0]}    # bearing 310
+  - {name: L8, segments: [{type: chain, length: 600.0, elements: 20}], pretension: 1.5e6,
+     fairlead: {body: flng, point: [165.0, -33.0, -10.0]}, anchor: [778.0, -547.0, -150.0]}    # bearing 320
+# Sea state (assumed operating limit of side-by-side offloading): JONSWAP Hs 2.5 m, Tp 10 s.
+waves:
+  type: irregular
+  spectrum: {type: jonswap, hs: 2.5, tp: 10.0, gamma: 3.3}
+  components: 200
+  seed: 1
+  heading_deg: 165
+  band: [0.2, 1.6]
+  ramp: 30.0
+output_points: [[0.0, 35.25]]        # wave gauge in the middle of the gap at midship
+relative_motion:
+  bodies: [flng, lngc]               # lngc relative to flng: the Yaw column is the relative yaw
+  gaps:                              # hull side to hull side across the gap (4.5 m at rest)
+    - {name: aft, point1: [-90.0, 33.0, 0.0], point2: [-90.0, 37.5, 0.0], direction: [0, 1, 0]}
+    - {name: midship, point1: [0.0, 33.0, 0.0], point2: [0.0, 37.5, 0.0], direction: [0, 1, 0]}
+    - {name: forward, point1: [90.0, 33.0, 0.0], point2: [90.0, 37.5, 0.0], direction: [0, 1, 0]}

@@ -1,0 +1,116 @@
+// See equilibrium.hpp.
+#include "study/equilibrium.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <span>
+#include <stdexcept>
+#include <vector>
+
+#include "mbd/linear_force.hpp"
+
+namespace abreast::study {
+namespace {
+
+bool wave_driven(const std::string& type) { return type == "wave_excitation" || type == "wave_drift"; }
+
+// The largest |v| + r_g |ω| over the bodies.
+double max_speed(const std::vector<mbd::BodyState>& b, const std::vector<double>& rg) {
+  double s = 0.0;
+  for (std::size_t i = 0; i < b.size(); ++i) s = std::max(s, b[i].velocity.norm() + rg[i] * b[i].angular_velocity.norm());
+  return s;
+}
+
+// The bodies at rest in data d: velocities and angular momenta zero.
+void at_rest(mbd::SimulationData& d) {
+  for (auto& b : d.bodies) b.velocity = b.angular_velocity = mbd::Vec3::Zero();
+  for (auto& L : d.angular_momentum) L = mbd::Vec3::Zero();
+}
+
+}  // namespace
+
+EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& sim) {
+  if (!s.equilibrium) throw std::invalid_argument("relax_to_equilibrium: the scenario has no equilibrium options");
+  const io::EquilibriumOptions& o = *s.equilibrium;
+  const mbd::Model& model = s.model;
+  const int nb = static_cast<int>(model.bodies.size());
+  EquilibriumReport r;
+  if (nb == 0) {
+    r.converged = true;
+    return r;
+  }
+  // The calm model: without the wave-driven elements, with the relaxation damping.
+  mbd::Model calm = model;
+  calm.elements.clear();
+  for (const auto& e : model.elements)
+    if (!wave_driven(e->type())) calm.elements.push_back(e);
+  std::vector<int> bodies(static_cast<std::size_t>(nb));
+  std::vector<double> rg(static_cast<std::size_t>(nb));
+  Eigen::MatrixXd D = Eigen::MatrixXd::Zero(6 * nb, 6 * nb);
+  for (int b = 0; b < nb; ++b) {
+    const mbd::Body& body = model.bodies[static_cast<std::size_t>(b)];
+    bodies[static_cast<std::size_t>(b)] = b;
+    rg[static_cast<std::size_t>(b)] = std::sqrt(body.inertia.diagonal().maxCoeff() / body.mass);
+    for (int k = 0; k < 3; ++k) {
+      D(6 * b + k, 6 * b + k) = body.mass / o.damping_time;
+      D(6 * b + 3 + k, 6 * b + 3 + k) = body.inertia(k, k) / o.damping_time;
+    }
+  }
+  calm.elements.push_back(std::make_shared<mbd::LinearForce>("equilibrium_damping", bodies,
+                                                             Eigen::MatrixXd::Zero(6 * nb, 6 * nb), D));
+  mbd::Simulator relax(calm, s.options);
+  const double h = s.options.time_step;
+  const long max_steps = std::max(1L, std::lround(o.max_time / h));
+  const long hold_steps = std::max(1L, std::lround(o.hold_time / h));
+  long below = 0;
+  for (long k = 1; k <= max_steps; ++k) {
+    relax.step();
+    r.steps = k;
+    r.speed = max_speed(relax.state(), rg);
+    if (!std::isfinite(r.speed)) throw std::invalid_argument("the equilibrium's relaxation diverged (NaN speeds)");
+    below = r.speed < o.tolerance ? below + 1 : 0;
+    if (below >= hold_steps) {
+      r.converged = true;
+      break;
+    }
+  }
+  r.time = relax.time();
+
+  // The rest state, and its residual: one more step from rest.
+  mbd::SimulationData rest = relax.data();
+  at_rest(rest);
+  {
+    mbd::Simulator check(calm, s.options);
+    mbd::SimulationData c = rest;
+    check.set_data(c);
+    check.step();
+    r.acceleration = max_speed(check.state(), rg) / h;
+  }
+
+  // The run's simulator: the relaxed poses, lines and rows; its other elements as at t = 0.
+  mbd::SimulationData d = sim.data();
+  d.bodies = rest.bodies;
+  d.angular_momentum = rest.angular_momentum;
+  d.row_gdot = rest.row_gdot;
+  d.row_lambda = rest.row_lambda;
+  d.row_kin = rest.row_kin;
+  d.step_poses = rest.step_poses;
+  for (std::size_t e = 0; e < d.elements.size(); ++e) {
+    mbd::Force* target = d.elements[e];
+    const std::string type = target->type();
+    if (type != "mooring_line" && type != "hawser" && type != "fender" && type != "spring") continue;
+    for (std::size_t k = 0; k < rest.elements.size(); ++k) {
+      const mbd::Force* source = rest.elements[k];
+      if (source->name() != target->name() || source->type() != target->type()) continue;
+      std::vector<double> state;
+      source->save_state(state);
+      std::span<const double> in(state);
+      target->load_state(in);
+      break;
+    }
+  }
+  sim.set_data(d);
+  return r;
+}
+
+}  // namespace abreast::study

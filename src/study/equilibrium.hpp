@@ -1,0 +1,47 @@
+// The static equilibrium of a moored, connected system before a time-domain run (added for
+// the reference job, issue 14; `simulation.equilibrium` in the scenario).
+//
+// Method: dynamic relaxation. A second simulator runs the scenario's own model — every joint,
+// hawser, fender, mooring line, the hydrostatic restoring and the radiation memory — in calm
+// water (the wave excitation and slow-drift elements left out) with an added linear damping
+// D = diag(m, m, m, I_xx, I_yy, I_zz)/τ on every moving body (mass-proportional: a mode of
+// frequency ω gets the damping ratio 1/(2ωτ); τ = 10 s damps the ships' heave and roll
+// (ω ≈ 0.5 rad/s) at ζ ≈ 0.1 and their slow moored surge and sway (ω ≈ 0.04) about
+// critically), until every body's speed |v| + r_g |ω| (r_g the largest radius of gyration)
+// has stayed below `tolerance` for `hold_time` seconds, or `max_time` has passed. Why not
+// Newton on the static residual: the residual includes the ANCF lines with seabed contact
+// and the one-sided fenders and hawsers, whose Jacobian the engine does not form; the
+// relaxation uses exactly the forces the run will see, so its rest state is the run's
+// static state (to the residual it reports).
+// Then the run's simulator takes the relaxed bodies' poses at rest (velocities and angular
+// momenta zero), the relaxed lines' state (node positions, multipliers: Force::save_state; and
+// the last force of the hawsers, fenders and springs, so that the record at t = 0 shows them)
+// and the constraint rows' state; every other element keeps its state at t = 0 (the radiation
+// memory at rest, the hydrostatic reference pose of the database), the time stays 0.
+// Residual: from that rest state one step of the relaxation model gives each body's
+// acceleration a = Δv/h (the damping does not act at v = 0): its largest |a| (m/s², and r_g|α|)
+// is the static residual the summary reports.
+// Measured on the reference job's coarse case (tests/study/test_offloading_statics.cpp).
+// Depends on: io (the scenario), mbd (simulator), mooring (line type name).
+#pragma once
+
+#include <string>
+
+#include "io/scenario_yaml.hpp"
+#include "mbd/simulator.hpp"
+
+namespace abreast::study {
+
+struct EquilibriumReport {
+  long steps = 0;              ///< relaxation steps taken
+  double time = 0.0;           ///< s of relaxation
+  double speed = 0.0;          ///< m/s: the largest body speed at the end
+  double acceleration = 0.0;   ///< m/s²: the static residual (largest |a| + r_g|α| of the check step)
+  bool converged = false;
+};
+
+/// Relaxes scenario `s` (which must have `equilibrium`) and moves `sim` (a simulator of s.model
+/// at t = 0, no step taken) to the rest state. @throws std::invalid_argument from the engine.
+EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& sim);
+
+}  // namespace abreast::study
