@@ -1,0 +1,145 @@
+// Reference-job pieces as units (issue 14). What each test asserts and why its tolerance:
+// - Curve::inverse: the piecewise-linear curve's exact inverse (1e-12: round-off of one
+//   division), from x = 0 on, through breakpoints and on the extrapolated last segment.
+// - Hawser pretension: the hawser, given `pretension: T0`, pulls T0 at the initial geometry
+//   (its first step's force is evaluated at the t = 0 state): 1e-12 relative (round-off of
+//   l − curve⁻¹(T0) and curve(e)). Fender preload likewise: pushes R0 at t = 0.
+// - Refusals, by message (file:line, expected): a fender whose point starts beyond its
+//   curve's range inside the hull, a line whose catenary passes through a hull_box, pretension
+//   with rest_length; and the same line on a bearing clear of the hull is accepted.
+#include <cmath>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "io/scenario_yaml.hpp"
+#include "mbd/curve.hpp"
+#include "mbd/simulator.hpp"
+
+namespace {
+
+using abreast::mbd::Curve;
+
+std::string refusal(const std::string& text) {
+  try {
+    abreast::io::parse_scenario(text, "s.yaml");
+  } catch (const abreast::InputError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(CurveInverse, ExactOnEverySegmentAndBeyond) {
+  const Curve c({{0.0, 0.0}, {0.2, 1.0e5}, {0.4, 2.5e5}, {1.0, 1.0e6}});
+  for (double x : {0.0, 0.05, 0.2, 0.31, 0.4, 0.77, 1.0, 1.6}) {
+    const double y = c.value(x);
+    EXPECT_NEAR(c.inverse(y), x, 1e-12 * std::max(1.0, x)) << "x = " << x;
+  }
+  // A curve that starts below zero (slack): the first x >= 0 that reaches the target.
+  const Curve s({{-1.0, 0.0}, {0.0, 0.0}, {1.0, 10.0}});
+  EXPECT_NEAR(s.inverse(5.0), 0.5, 1e-15);
+  EXPECT_THROW((void)Curve({{0.0, 0.0}, {1.0, -1.0}}).inverse(1.0), std::invalid_argument);
+}
+
+// Two free bodies (no gravity) with a hawser of `pretension` and a fender of `preload`
+// between them; the element forces of the first step are those of the t = 0 state.
+TEST(Pretension, HawserAndFenderCarryTheirSetLoadsAtTheInitialGeometry) {
+  const std::string text = R"(simulation: {duration: 0.0, time_step: 0.001, gravity: [0, 0, 0]}
+bodies:
+  - {name: a, mass: 1.0e6, inertia: [1e8, 1e8, 1e8], position: [0, 0, 0]}
+  - {name: b, mass: 1.0e6, inertia: [1e8, 1e8, 1e8], position: [0, 20, 0]}
+forces:
+  - {type: hawser, name: h, body1: a, point1: [3, 4, 5], body2: b, point2: [-7, 16, 2],
+     curve: [[0.0, 0.0], [0.2, 1.0e5], [0.4, 2.5e5], [1.0, 1.0e6]], pretension: 3.3e5}
+  - {type: fender, name: f, body1: a, point1: [0, 5, 0], body2: b, point2: [0, 10, 0], normal: [0, 1, 0],
+     curve: [[0.0, 0.0], [0.45, 5.4e5], [0.9, 1.26e6], [2.7, 6.0e6]], preload: 8.0e5}
+)";
+  const abreast::io::Scenario s = abreast::io::parse_scenario(text, "s.yaml");
+  abreast::mbd::Simulator sim(s.model, s.options);
+  sim.step();
+  EXPECT_NEAR(sim.element_force(0), 3.3e5, 1e-12 * 3.3e5);
+  EXPECT_NEAR(sim.element_force(1), 8.0e5, 1e-12 * 8.0e5);
+}
+
+const char* const kTwoShips = R"(simulation: {duration: 0.0, time_step: 0.01, gravity: [0, 0, 0]}
+bodies:
+  - {name: a, mass: 1.0e6, inertia: [1e8, 1e8, 1e8], position: [0, 0, 0]}
+  - {name: b, mass: 1.0e6, inertia: [1e8, 1e8, 1e8], position: [0, 20, 0]}
+forces:
+  - {type: fender, name: f, body1: a, point1: [0, 12, 0], body2: b, point2: [0, 9, 0], normal: [0, 1, 0],
+     curve: [[0.0, 0.0], [0.9, 1.26e6], [2.7, 6.0e6]]}
+)";
+
+TEST(Refusal, FenderPointInsideTheHullBeyondItsCurve) {
+  EXPECT_EQ(refusal(kTwoShips),
+            "s.yaml:6: fender 'f' starts 3 m deep (its point2 inside the hull of body1's plane), beyond its curve's "
+            "range 2.7 m (expected point2 outside the hull or within the curve's deflections at t = 0)");
+  // Within the range: accepted.
+  std::string ok = kTwoShips;
+  ok.replace(ok.find("point2: [0, 9, 0]"), 17, "point2: [0, 10, 0]");
+  EXPECT_EQ(refusal(ok), "(accepted)");
+}
+
+TEST(Refusal, PretensionWithRestLength) {
+  const std::string text = R"(simulation: {duration: 0.0, time_step: 0.01, gravity: [0, 0, 0]}
+bodies:
+  - {name: a, mass: 1.0, inertia: [1, 1, 1], position: [0, 0, 0]}
+forces:
+  - {type: hawser, body1: ground, point1: [0, 0, 1], body2: a, point2: [0, 0, 0],
+     curve: [[0, 0], [1, 1]], rest_length: 0.5, pretension: 0.2}
+)";
+  EXPECT_EQ(refusal(text), "s.yaml:6: forces[0] has both pretension and rest_length (expected one of them (the "
+                           "pretension sets the rest length))");
+}
+
+// A ship (hull_box 100 x 20 x 45 m, COG at the origin, keel 40 m down) and a chain from a
+// ground fairlead just beyond its bow to an anchor 300 m astern: the catenary runs under the
+// waterline through the hull. The same line with the ship moved 100 m to port is clear.
+std::string line_case(double ship_y) {
+  return R"(simulation: {duration: 0.0, time_step: 0.05, gravity: [0, 0, -9.81]}
+environment: {rho: 1025.0, depth: 50.0}
+bodies:
+  - {name: ship, mass: 1.0e7, inertia: [1e9, 1e9, 1e9], position: [0, )" +
+         std::to_string(ship_y) + R"(, 0], hull_box: {min: [-50, -10, -40], max: [50, 10, 5]}}
+line_types:
+  - {name: chain, diameter: 0.1, mass_per_length: 150.0, EA: 8.0e8}
+line_settle: false
+lines:
+  - name: c1
+    segments: [{type: chain, length: 380.0, elements: 10}]
+    anchor: [-300.0, 0.0, -50.0]
+    fairlead: {body: ground, point: [60.0, 0.0, -5.0]}
+)";
+}
+
+TEST(Refusal, MooringLineThroughAHull) {
+  const std::string why = refusal(line_case(0.0));
+  EXPECT_EQ(why.rfind("s.yaml:9: line 'c1' passes through the hull of 'ship' (its catenary from the anchor to the "
+                      "fairlead is inside the hull_box at [", 0),
+            0u)
+      << why;
+  EXPECT_NE(why.find("(expected an anchor on a bearing clear of the hulls)"), std::string::npos) << why;
+  EXPECT_EQ(refusal(line_case(100.0)), "(accepted)");
+}
+
+TEST(RelativeMotion, KeysAreChecked) {
+  std::string text = std::string(kTwoShips);
+  text.replace(text.find("point2: [0, 9, 0]"), 17, "point2: [0, 10, 0]");
+  EXPECT_EQ(refusal(text + "relative_motion: {bodies: [a, a]}\n"),
+            "s.yaml:8: relative_motion.bodies names one body twice (expected two different bodies)");
+  EXPECT_EQ(refusal(text + "relative_motion: {bodies: [a, b], gaps: [{name: g, point1: [0, 5, 0], point2: [0, 15, 0], "
+                           "direction: [0, 2, 0]}]}\n"),
+            "s.yaml:8: relative_motion.gaps[0].direction has length 2.000000 (expected a unit vector)");
+  const abreast::io::Scenario s = abreast::io::parse_scenario(
+      text + "relative_motion: {bodies: [a, b], gaps: [{name: g, point1: [0, 5, 0], point2_body: [1, -5, 0], "
+             "direction: [0, 1, 0]}]}\n",
+      "s.yaml");
+  ASSERT_TRUE(s.relative_motion.has_value());
+  ASSERT_EQ(s.relative_motion->gaps.size(), 1u);
+  // point1 global (0, 5, 0) in a's axes about its COG (0, 0, 0); point2 as given.
+  EXPECT_EQ(s.relative_motion->gaps[0].point1, abreast::mbd::Vec3(0, 5, 0));
+  EXPECT_EQ(s.relative_motion->gaps[0].point2, abreast::mbd::Vec3(1, -5, 0));
+}
+
+}  // namespace

@@ -1,0 +1,7 @@
+# The reference job's pieces (issue 14): hawser pretension and fender preload at the initial
+# geometry, Curve::inverse, the refusals of a fender inside a hull and of a line through a
+# hull, the relative_motion keys; and the coarse offloading case's calm statics (the moored,
+# connected system relaxed to rest: line tensions against the elastic catenary, the carrier's
+# hawser pull against its fender reactions).
+abreast_test(test_offloading unit ${CMAKE_CURRENT_LIST_DIR}/test_offloading_unit.cpp DEPS abreast_mbd abreast_io)
+abreast_test(test_offloading_statics validation ${CMAKE_CURRENT_LIST_DIR}/test_offloading_statics.cpp DEPS abreast_study abreast_io)
