@@ -19,6 +19,7 @@ if(ABREAST_FUZZ)
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_yaml.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_floating.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_mooring.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_relative.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/loading_yaml.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/stability_case.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/yaml_util.cpp

@@ -8,14 +8,14 @@ bodies:
     mesh: {ship: {length: 430.0, beam: 66.0, depth: 36.0, draft: 15.0, block_coefficient: 0.95,
                   bilge_radius: 3.0, parallel_midbody: 0.8, stations: 30, girth: 10}}
     position: [0.0, 0.0, 0.0]            # origin on the waterline at midship, centreline
-    center_of_gravity: [0.0, 0.0, 9.0]   # KG 24 m (assumed: heavy topsides) above the keel
+    center_of_gravity: [0.0, 0.0, 5.79]  # KG 20.79 m: stability.yaml at t = 0
     mass: displaced
     radii_of_gyration: [23.1, 107.5, 107.5]   # 0.35 B, 0.25 L, 0.25 L
   - name: lngc                   # 175,000 m3 LNG carrier: 295 x 46.4 m, depth 26.2 m, draft 11.5 m, CB 0.76
     mesh: {ship: {length: 295.0, beam: 46.4, depth: 26.2, draft: 11.5, block_coefficient: 0.76,
                   bilge_radius: 2.5, stations: 24, girth: 10}}
     position: [0.0, 60.7, 0.0]           # 33 + 4.5 + 23.2 m to port: a 4.5 m gap between the sides
-    center_of_gravity: [0.0, 0.0, 4.5]   # KG 16 m (assumed, loaded)
+    center_of_gravity: [0.0, 0.0, 1.5]   # KG 13.0 m: stability.yaml at t = 0
     mass: displaced
     radii_of_gyration: [16.2, 73.75, 73.75]   # 0.35 B, 0.25 L, 0.25 L
 frequencies: {start: 0.1, stop: 1.6, step: 0.1, include: [inf]}

@@ -23,13 +23,13 @@ bodies:
     hull_box: {min: [-215.0, -33.0, -24.0], max: [215.0, 33.0, 12.0]}   # body axes about the COG
     viscous_damping:                # roll: 5 % of critical (assumed; docs/offloading.md)
       linear: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],
-               [0, 0, 0, 9.603e9, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
+               [0, 0, 0, 1.145e10, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
   - name: lngc
     hydrodynamic_body: lngc
     hull_box: {min: [-147.5, -23.2, -16.0], max: [147.5, 23.2, 10.2]}
     viscous_damping:
       linear: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],
-               [0, 0, 0, 1.273e9, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
+               [0, 0, 0, 1.765e9, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
 # ---- loading_arms: (to come, issue 14) four arms 5 m apart along x on the FLNG's port deck
 #      edge, centred on the carrier's midship manifold (x = 0, y = 37.5 + 23.2 = 60.7 m
 #      centreline; manifold on the carrier's deck, z = 14.7 m). arm1 ... arm4 from aft to
