@@ -4,6 +4,7 @@
 // - Hawser pretension: the hawser, given `pretension: T0`, pulls T0 at the initial geometry
 //   (its first step's force is evaluated at the t = 0 state): 1e-12 relative (round-off of
 //   l − curve⁻¹(T0) and curve(e)). Fender preload likewise: pushes R0 at t = 0.
+// - `mesh: {ship: ...}`: the wetted form (volume CB L B T within the generator's 1e-3).
 // - Refusals, by message (file:line, expected): a fender whose point starts beyond its
 //   curve's range inside the hull, a line whose catenary passes through a hull_box, pretension
 //   with rest_length; and the same line on a bearing clear of the hull is accepted.
@@ -13,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "core/error.hpp"
+#include "io/frequency_case.hpp"
 #include "io/scenario_yaml.hpp"
 #include "mbd/curve.hpp"
 #include "mbd/simulator.hpp"
@@ -140,6 +142,56 @@ TEST(RelativeMotion, KeysAreChecked) {
   // point1 global (0, 5, 0) in a's axes about its COG (0, 0, 0); point2 as given.
   EXPECT_EQ(s.relative_motion->gaps[0].point1, abreast::mbd::Vec3(0, 5, 0));
   EXPECT_EQ(s.relative_motion->gaps[0].point2, abreast::mbd::Vec3(1, -5, 0));
+}
+
+}  // namespace
+
+namespace {
+
+// `mesh: {ship: {...}}` in the frequency case: the form of `abreast mesh ship` clipped at the
+// waterline. Asserted: no panel above z = 0 or of zero area (the collapsed stem/keel panels
+// are dropped), the draft and breadth of the form, and the displaced volume ∮ z n_z dA (exact
+// on flat panels) equal to CB L B T within the generator's own 1e-3 of CB (src/mesh/ship_hull.hpp,
+// docs/stability.md) at the default 120 stations x 40 girth panels.
+TEST(ShipMesh, WettedHullOfTheFormAtItsDraft) {
+  const std::string text = R"(environment: {rho: 1025.0, g: 9.81, depth: 150.0}
+bodies:
+  - name: lngc
+    mesh: {ship: {length: 295.0, beam: 46.4, depth: 26.2, draft: 11.5, block_coefficient: 0.76, bilge_radius: 2.5}}
+frequencies: [0.5]
+headings_deg: [0]
+)";
+  const abreast::io::FrequencyCase c = abreast::io::parse_frequency_case(text, "c.yaml");
+  ASSERT_EQ(c.bodies.size(), 1u);
+  const abreast::mesh::Mesh& m = c.bodies[0].mesh.mesh;
+  ASSERT_GT(m.n_panels(), 0);
+  double volume = 0.0;
+  for (int i = 0; i < m.n_panels(); ++i) {
+    const auto& p = m.panel(i);
+    EXPECT_GT(p.area, 0.0) << "panel " << i;
+    volume += p.centroid.z() * p.normal.z() * p.area;
+  }
+  const auto [lo, hi] = m.bounds();
+  EXPECT_NEAR(hi.z(), 0.0, 1e-9);
+  EXPECT_NEAR(lo.z(), -11.5, 1e-9);
+  EXPECT_NEAR(hi.y() - lo.y(), 46.4, 1e-9);
+  EXPECT_NEAR(volume / (295.0 * 46.4 * 11.5), 0.76, 1e-3);
+}
+
+TEST(ShipMesh, BadPanelCountsAreRefused) {
+  const std::string text = R"(environment: {rho: 1025.0, g: 9.81, depth: inf}
+bodies:
+  - name: s
+    mesh: {ship: {length: 100.0, beam: 20.0, depth: 10.0, draft: 5.0, block_coefficient: 0.7, stations: 2.5}}
+frequencies: [0.5]
+headings_deg: [0]
+)";
+  try {
+    (void)abreast::io::parse_frequency_case(text, "c.yaml");
+    FAIL() << "accepted";
+  } catch (const abreast::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "c.yaml:4: stations = 2.5 in bodies[0].mesh.ship (expected a whole number of panels)");
+  }
 }
 
 }  // namespace
