@@ -19,7 +19,7 @@
 // length L0 = l(t=0) − curve⁻¹(T0) at set-up, so that it pulls T0 at the initial geometry; a
 // fender given `preload` R0 has its plane moved along n to where x2 is δ0 = curve⁻¹(R0) deep
 // at t = 0 (x1 ← x1 + (δ0 + n·(x2 − x1)) n), so that it pushes R0 there. Both exact to
-// round-off (tests/mbd/test_mbd_pretension.cpp: 1e-12 relative).
+// round-off (tests/offloading/test_offloading_unit.cpp: 1e-12 relative).
 // A compliant spring is one SPOOK distance row g = l − L0 with stiffness k and τ = c/k
 // (Lacoursière 2007): its tension is −λ of the last solve; P_c = −k e l̇ and P_nc = −(T − k e) l̇.
 // Measured (tests/mbd/test_mbd_forces.cpp): with springs, a hawser and a fender only (no

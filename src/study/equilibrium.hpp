@@ -21,7 +21,9 @@
 // Residual: from that rest state one step of the relaxation model gives each body's
 // acceleration a = Δv/h (the damping does not act at v = 0): its largest |a| (m/s², and r_g|α|)
 // is the static residual the summary reports.
-// Measured on the reference job's coarse case (tests/study/test_offloading_statics.cpp).
+// Measured on the reference job's coarse case (tests/offloading/test_offloading_statics.cpp):
+// 4010 steps of 0.05 s to rest, residual 1.2e-5 m/s², line tensions +0.02 % of the elastic
+// catenary, the carrier's sway forces balanced to 190 N of 153 kN (docs/offloading.md).
 // Depends on: io (the scenario), mbd (simulator), mooring (line type name).
 #pragma once
 
