@@ -225,6 +225,9 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
                       r.node_position.size() == nt * nn * 3 && r.element_tension.size() == nt * nel &&
                       r.line_length.size() == nl && r.line_mbl.size() == nl && r.line_elements.size() == nl &&
                       r.node_arc_length.size() == nn;
+    const bool rel = fl && !r.relative_body1.empty() && r.relative_motion.size() == nt * 6;
+    const bool gapw = rel && !r.gaps.empty() && r.gap_width.size() == nt * r.gaps.size();
+    const int gp = gapw ? nc.define_dimension("gap", r.gaps.size()) : -1;
     const int ln = moor ? nc.define_dimension("line", nl) : -1;
     const int nd = moor ? nc.define_dimension("node", nn) : -1;
     const int el = moor ? nc.define_dimension("element", nel) : -1;
@@ -279,6 +282,17 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
     if (masses) {
       v_bm = var("body_mass", {t, b}, "kg", "mass of the body (follow_transfer: along the cargo transfer)");
       v_bc = var("body_cog", {t, b, xyz}, "m", "centre of gravity minus position (the reference point), body axes");
+    }
+    int v_rel = -1, v_gap = -1, v_gw = -1;
+    if (rel) {
+      v_rel = var("relative_motion", {t, dof}, "m or rad",
+                  "motion of the second relative_motion body minus that of the first (the Yaw column: relative yaw)");
+      nc.put_attribute(v_rel, "body1", r.relative_body1);
+      nc.put_attribute(v_rel, "body2", r.relative_body2);
+    }
+    if (gapw) {
+      v_gap = nc.define_string("gap", {gp});
+      v_gw = var("gap_width", {t, gp}, "m", "direction . (x2 - x1) of the gap station's points, moving with the bodies");
     }
     if (gauges) {
       v_px = var("point_x", {pt}, "m", "wave gauge x");
@@ -409,6 +423,11 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
     if (masses) {
       nc.put(v_bm, r.body_mass);
       nc.put(v_bc, r.body_cog);
+    }
+    if (rel) nc.put(v_rel, r.relative_motion);
+    if (gapw) {
+      nc.put(v_gap, r.gaps);
+      nc.put(v_gw, r.gap_width);
     }
     if (gauges) {
       std::vector<double> x, y;

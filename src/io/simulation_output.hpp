@@ -93,6 +93,12 @@ struct SimulationRecord {
   std::vector<double> arm_time_beyond_alarm;      ///< (arm, arm_angle), s
   std::vector<double> arm_time_beyond_disconnect; ///< (arm, arm_angle), s
   std::vector<double> arm_first_disconnect_time;  ///< (arm), s; NaN: none
+  // Two bodies' relative motion (scenario `relative_motion`, io/scenario_relative.hpp), filled
+  // by the study after append(): motion(body2) − motion(body1) and the gap widths.
+  std::string relative_body1, relative_body2;  ///< empty: none
+  std::vector<double> relative_motion;         // (time, dof)
+  std::vector<std::string> gaps;               ///< gap station names
+  std::vector<double> gap_width;               // (time, gap) m
 
   explicit SimulationRecord(const mbd::Model& model);
   /// Appends the simulator's current state.

@@ -97,6 +97,10 @@ std::string simulation_json(const SimulationSummary& m) {
         .number("arm_disconnect_time_max", m.arm_disconnect_time_max)
         .number("arm_first_disconnect_time", m.arm_first_disconnect_time)
         .text("arm_envelope", m.arm_envelope);
+  if (m.equilibrium) {
+    o.integer("equilibrium_steps", m.equilibrium_steps).number("equilibrium_time", m.equilibrium_time);
+    o.number("equilibrium_speed", m.equilibrium_speed).number("equilibrium_acceleration", m.equilibrium_acceleration);
+  }
   return o.str(2);
 }
 

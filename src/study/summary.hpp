@@ -116,6 +116,12 @@ struct SimulationSummary {
   double arm_disconnect_time_max = 0.0;  ///< s, ... beyond its disconnection band
   double arm_first_disconnect_time = std::numeric_limits<double>::quiet_NaN();  ///< s, NaN: none
   std::string arm_envelope;              ///< one line on the above (the worst arm and angle named)
+  // Static equilibrium before the run (`simulation.equilibrium`, study/equilibrium.hpp).
+  bool equilibrium = false;
+  long equilibrium_steps = 0;          ///< relaxation steps
+  double equilibrium_time = 0.0;       ///< s of relaxation
+  double equilibrium_speed = 0.0;      ///< m/s, the largest body speed at its end
+  double equilibrium_acceleration = 0.0;  ///< m/s², the static residual at the rest state
 };
 
 struct Summary {
