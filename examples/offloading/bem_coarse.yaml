@@ -18,7 +18,7 @@ bodies:
     center_of_gravity: [0.0, 0.0, 1.5]   # KG 13.0 m: stability.yaml at t = 0
     mass: displaced
     radii_of_gyration: [16.2, 73.75, 73.75]   # 0.35 B, 0.25 L, 0.25 L
-frequencies: {start: 0.1, stop: 1.6, step: 0.1, include: [inf]}
+frequencies: {start: 0.1, stop: 1.2, step: 0.05, include: [inf]}   # coarse panels (~9 m) hold to ~1.2 rad/s (λ 43 m); 0.05 for the gap resonance near 0.7 rad/s
 headings_deg: [0, 30, 60, 90, 120, 150, 165, 180]
 damping_lid: {region: gap, epsilon: 0.02}   # the gap's free surface, damped (piston-mode peaks)
 irregular_frequency_lid: auto               # waterplane lids: the FLNG's first irregular omega is near 0.9 rad/s

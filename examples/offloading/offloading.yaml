@@ -13,8 +13,10 @@ simulation:
   # (study/equilibrium.hpp): lines, hawsers, fenders and hydrostatics balanced, then at rest.
   equilibrium: {method: dynamic_relaxation, tolerance: 1.0e-5, hold_time: 20.0, max_time: 3000.0, damping_time: 10.0}
 hydrodynamics:
-  # The coarse database (abreast solve examples/offloading/bem_coarse.yaml); the production
-  # one is bem.yaml. Once build-or-reuse lands: hydrodynamics: {case: bem_coarse.yaml, database: bem_coarse.nc}.
+  # Built from the case on the first run and reused while its inputs are unchanged (the coarse
+  # panels; the production mesh is bem.yaml: --set hydrodynamics.case=bem.yaml
+  # --set hydrodynamics.database=bem.nc).
+  case: bem_coarse.yaml
   database: bem_coarse.nc
   radiation: convolution
 bodies:
@@ -30,10 +32,29 @@ bodies:
     viscous_damping:
       linear: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],
                [0, 0, 0, 1.765e9, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
-# ---- loading_arms: (to come, issue 14) four arms 5 m apart along x on the FLNG's port deck
-#      edge, centred on the carrier's midship manifold (x = 0, y = 37.5 + 23.2 = 60.7 m
-#      centreline; manifold on the carrier's deck, z = 14.7 m). arm1 ... arm4 from aft to
-#      forward at x = -7.5, -2.5, 2.5, 7.5 m.
+# Four marine loading arms 5 m apart along x (arm1 aft ... arm4 forward), docs/loading_arms.md:
+# a riser slewing on the FLNG's port deck (deck 21 m above the waterline, 3 m in from the side:
+# y = 30 m), inboard and outboard arms on horizontal hinges, the coupler on a swivel at the
+# carrier's manifold (deck 14.7 m above the waterline plus a 1 m flange, 3 m in from the
+# carrier's side: y = 40.5 m). Points are in each body's axes about its COG (FLNG COG 5.79 m,
+# carrier COG 1.5 m above the waterline; carrier centreline y = 60.7 m). Masses, lengths and
+# the counterweight are assumptions of the order of a 16" arm (vendor figures are not public).
+loading_arms:
+  count: 4
+  spacing: [5.0, 0.0, 0.0]
+  base: {body: flng, point: [-7.5, 30.0, 15.21]}
+  manifold: {body: lngc, point: [-7.5, -20.2, 14.2]}
+  riser_height: 6.0
+  inboard_length: 15.0
+  outboard_length: 15.0
+  riser_mass: 8000.0
+  inboard_mass: 6000.0
+  outboard_mass: 5000.0                     # coupler included
+  counterweight: {mass: 12000.0, distance: 4.0}
+  envelope:                                 # assumed (no public vendor figures)
+    slew_deg: {alarm: [-20, 20], disconnect: [-30, 30]}
+    inboard_deg: {alarm: [0, 80], disconnect: [-10, 90]}
+    outboard_deg: {alarm: [20, 150], disconnect: [10, 165]}
 forces:
   # Hawsers (tension only; wire with a synthetic tail, MBL 1.37 MN assumed): elongation (m) -> N.
   # pretension sets each one's rest length at the initial geometry.
@@ -89,7 +110,7 @@ waves:
   components: 200
   seed: 1
   heading_deg: 165
-  band: [0.2, 1.6]
+  band: [0.25, 1.2]                 # inside the coarse database (bem_coarse.yaml); the production bem.yaml reaches 1.6
   ramp: 30.0
 output_points: [[0.0, 35.25]]        # wave gauge in the middle of the gap at midship
 relative_motion:

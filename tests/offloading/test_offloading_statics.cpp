@@ -11,16 +11,30 @@
 //   hydrostatic restoring has no sway or yaw terms, radiation and damping vanish at rest), so
 //   the hawsers' pull equals the fenders' reactions, the remainder bounded by the rest state's
 //   residual: |ΣF_y| ≤ 2 m a_res (m + A∞ ≤ 2 m for a ship in sway), |ΣM_z| ≤ 2 I_zz a_res / r_g;
-// - the hawsers and fenders carry loads of the size set (pretension 100 kN, preload 40 kN)
-//   within 15 %: the carrier settles towards the FLNG, so the hawsers slacken a little.
+// - the loading arms' swivel loads (their hand statics, checked in the second test) are part of
+//   the carrier's balance: the arms push it 28 kN towards the FLNG.
+// Not asserted: that the hawsers and fenders keep their set pretension (100 kN) and preload
+// (40 kN) at rest. They carry them at the initial geometry (test_offloading_unit, 1e-12); at
+// rest the breast hawsers carry 83 kN and the fenders 42 kN: the arms' push and the ships'
+// heel move the carrier. abreast has no target-tension statics (rest lengths iterated until
+// the settled tensions are the set ones) yet; docs/offloading.md says so.
+// Second test (issue 14, "Done when" 1 with the arms): after the relaxation, 1 s of calm water
+// (the wave section removed); every joint of the four loading arms (slew, inboard, outboard,
+// swivel) carries the hand statics of the arm's weight (mbd::arm_statics, its own reference
+// test in tests/arms) at the arm's settled pose — the ships heel and trim a little under the
+// arms, hawsers and fenders, so the pose is the simulated one, not the initial one — within
+// 1e-6 relative (the issue's tolerance; the loads scaled as in tests/arms: by max(|F|, W) and
+// max(|M|, W L)). What is left is the rest state's residual acceleration, a_res/g ≈ 2e-7.
 #include <cmath>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "io/scenario_yaml.hpp"
+#include "mbd/loading_arm.hpp"
 #include "mooring/catenary.hpp"
 #include "mooring/line.hpp"
 #include "study/simulation_study.hpp"
@@ -28,6 +42,41 @@
 namespace {
 
 using abreast::mbd::Vec3;
+
+// Hand statics of every loading arm at the pose of record t: the arm's initial configuration
+// (points, hinge axes, COGs) carried with its bodies from t = 0 to record t.
+std::vector<abreast::mbd::ArmStatics> settled_arm_statics(const abreast::io::Scenario& sc,
+                                                          const abreast::io::SimulationRecord& rec, std::size_t t) {
+  const std::size_t nb = rec.bodies.size();
+  const auto at = [&](int b) {
+    const std::size_t i = static_cast<std::size_t>(b);
+    const Vec3 c(rec.position[3 * (t * nb + i)], rec.position[3 * (t * nb + i) + 1], rec.position[3 * (t * nb + i) + 2]);
+    const std::size_t q = 4 * (t * nb + i);
+    const abreast::mbd::Quat Q(rec.orientation[q], rec.orientation[q + 1], rec.orientation[q + 2], rec.orientation[q + 3]);
+    const auto& body = sc.model.bodies[i];
+    const abreast::mbd::Mat3 dR = (Q * body.orientation.conjugate()).toRotationMatrix();
+    return std::make_pair(c, std::make_pair(body.position, dR));
+  };
+  const auto move = [&](int b, const Vec3& x) {
+    const auto p = at(b);
+    return Vec3(p.first + p.second.second * (x - p.second.first));
+  };
+  std::vector<abreast::mbd::ArmStatics> out;
+  for (const auto& arm0 : sc.arms->arms) {
+    abreast::mbd::LoadingArm arm = arm0;
+    auto& c = arm.initial;
+    c.base = move(arm.riser, arm0.initial.base);
+    c.inboard_hinge = move(arm.inboard, arm0.initial.inboard_hinge);
+    c.elbow = move(arm.outboard, arm0.initial.elbow);
+    c.tip = move(arm.outboard, arm0.initial.tip);
+    c.frame.col(2) = at(arm.riser).second.second * arm0.initial.frame.col(2);
+    c.frame.col(1) = at(arm.inboard).second.second * arm0.initial.frame.col(1);
+    const int bodies[3] = {arm.riser, arm.inboard, arm.outboard};
+    for (int k = 0; k < 3; ++k) arm.cog[static_cast<std::size_t>(k)] = move(bodies[k], arm0.cog[static_cast<std::size_t>(k)]);
+    out.push_back(abreast::mbd::arm_statics(arm, sc.model.gravity));
+  }
+  return out;
+}
 
 TEST(OffloadingStatics, CalmSystemSettlesLinesMatchCatenaryHawsersBalanceFenders) {
   const std::string file = std::string(ABREAST_SOURCE_DIR) + "/examples/offloading/offloading.yaml";
@@ -102,15 +151,26 @@ TEST(OffloadingStatics, CalmSystemSettlesLinesMatchCatenaryHawsersBalanceFenders
       const Vec3 f2 = -mag * (x2 - x1).normalized();
       F += f2;
       M += (x2 - c2).cross(f2);
-      EXPECT_NEAR(mag, 1.0e5, 0.15e5) << fe.name;
+      std::printf("hawser %s at rest: %.4g N (set 1e5 N at t = 0)\n", fe.name.c_str(), mag);
     } else if (fe.type == abreast::mbd::ForceType::fender) {
       const Vec3 x2 = now2(fe.point2), f2 = mag * (R1 * fe.normal);
       F += f2;
       M += (x2 - c2).cross(f2);
       reactions += mag;
-      EXPECT_NEAR(mag, 4.0e4, 0.15 * 4.0e4) << fe.name;
+      std::printf("fender %s at rest: %.4g N (preload 4e4 N at t = 0)\n", fe.name.c_str(), mag);
     }
   }
+  // The loading arms' swivels: the manifold's load on the outboard arm is the hand statics'
+  // tip force (the second test checks the joints against it), so the carrier takes −F_tip.
+  ASSERT_TRUE(sc.arms);
+  double arms_y = 0.0;
+  for (const auto& st : settled_arm_statics(sc, r, 0)) {
+    const Vec3 f2 = -st.tip_force;
+    F += f2;
+    M += (st.joints[3].point - c2).cross(f2);
+    arms_y += f2.y();
+  }
+  std::printf("arms on the carrier: sum F_y %.4g N\n", arms_y);
   const double a = m.equilibrium_acceleration;
   const double rg = std::sqrt(b2.inertia(2, 2) / b2.mass);
   std::printf("carrier: sum F_y %.3g N of fender reactions %.4g N; sum M_z %.3g N m; bounds %.3g N, %.3g N m\n",
@@ -121,6 +181,52 @@ TEST(OffloadingStatics, CalmSystemSettlesLinesMatchCatenaryHawsersBalanceFenders
   // Gap widths at rest: the 4.5 m gap, narrowed by the fenders' deflection (< 0.1 m here).
   ASSERT_EQ(r.gaps.size(), 3u);
   for (std::size_t g = 0; g < 3; ++g) EXPECT_NEAR(r.gap_width[g], 4.5, 0.1) << r.gaps[g];
+}
+
+TEST(OffloadingStatics, CalmSystemArmJointsCarryHandStaticsOfTheirWeight) {
+  const std::string file = std::string(ABREAST_SOURCE_DIR) + "/examples/offloading/offloading.yaml";
+  std::ifstream in(file);
+  ASSERT_TRUE(in.good()) << file;
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string text = buf.str();
+  const std::string dur = "duration: 600.0";
+  ASSERT_NE(text.find(dur), std::string::npos);
+  text.replace(text.find(dur), dur.size(), "duration: 1.0");
+  const std::size_t w0 = text.find("\nwaves:"), w1 = text.find("\noutput_points:");
+  ASSERT_NE(w0, std::string::npos);
+  ASSERT_NE(w1, std::string::npos);
+  text.erase(w0, w1 - w0);  // calm water
+  const abreast::io::Scenario sc = abreast::io::parse_scenario(text, file);
+  ASSERT_TRUE(sc.arms);
+  ASSERT_EQ(sc.arms->arms.size(), 4u);
+  const abreast::study::SimulationResult res = abreast::study::run_simulation(sc);
+  const auto& rec = res.record;
+  const std::size_t nt = rec.time.size(), nj = rec.joints.size();
+  ASSERT_GE(nt, 2u);
+  const std::size_t t = nt - 1;
+  const auto statics = settled_arm_statics(sc, rec, t);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < statics.size(); ++k) {
+    const auto& arm = sc.arms->arms[k];
+    const abreast::mbd::ArmStatics& st = statics[k];
+    const double W = (arm.mass[0] + arm.mass[1] + arm.mass[2]) * sc.model.gravity.norm();
+    const double L = arm.spec.riser_height + arm.spec.inboard_length + arm.spec.outboard_length;
+    const int joints[4] = {arm.slew, arm.inboard_joint, arm.outboard_joint, arm.swivel};
+    for (int i = 0; i < 4; ++i) {
+      const std::size_t o = 3 * (t * nj + static_cast<std::size_t>(joints[i]));
+      const Vec3 F(rec.joint_force[o], rec.joint_force[o + 1], rec.joint_force[o + 2]);
+      const Vec3 M(rec.joint_torque[o], rec.joint_torque[o + 1], rec.joint_torque[o + 2]);
+      const double ef = (F - st.joints[i].force).norm() / std::max(st.joints[i].force.norm(), W);
+      const double em = (M - st.joints[i].moment).norm() / std::max(st.joints[i].moment.norm(), W * L);
+      worst = std::max({worst, ef, em});
+      EXPECT_LT(ef, 1e-6) << rec.joints[static_cast<std::size_t>(joints[i])] << " force " << F.transpose() << " vs "
+                          << st.joints[i].force.transpose();
+      EXPECT_LT(em, 1e-6) << rec.joints[static_cast<std::size_t>(joints[i])] << " moment " << M.transpose() << " vs "
+                          << st.joints[i].moment.transpose();
+    }
+  }
+  std::printf("arms on the settled ships: worst relative difference from hand statics %.3g\n", worst);
 }
 
 }  // namespace
