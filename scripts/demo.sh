@@ -11,6 +11,11 @@
 # and figures drawing plain and damped together (out/figures_damping).
 # Usage: scripts/demo.sh [ABREAST] [OUT_DIR]   (defaults build/abreast, out);
 # DEMO_REUSE=1 skips the solves when OUT_DIR already holds the three results files.
+# Then the reference job (examples/offloading/, docs/offloading.md): the FLNG on 8 chains and
+# the LNG carrier alongside on hawsers and fenders, 4 loading arms, JONSWAP Hs 2.5 m, Tp 10 s,
+# on the coarse panels: the BEM of both hulls (built into OUT_DIR/offloading, reused on a
+# re-run), the static equilibrium, a 20-minute record (DEMO_DURATION seconds), its key answers
+# and the HTML report OUT_DIR/offloading/report.html.
 set -euo pipefail
 ABREAST=${1:-build/abreast}
 OUT=${2:-out}
@@ -130,6 +135,58 @@ step "figures plain vs damped (abreast_plot.py --compare)" \
   "$PYTHON" "$HERE/scripts/abreast_plot.py" "$OUT/two_barges_fixed.nc" --compare "$OUT/two_barges_fixed_damped.nc" \
   --compare-label "damping lid eps 0.02" -o "$OUT/figures_damping"
 
+# The reference job: the case copied to OUT/offloading so the database is built (once) there.
+mkdir -p "$OUT/offloading"
+cp "$HERE"/examples/offloading/*.yaml "$OUT/offloading/"
+step "reference job: BEM, equilibrium, ${DEMO_DURATION:-1200} s of JONSWAP sea (examples/offloading)" \
+  "$ABREAST" simulate "$OUT/offloading/offloading.yaml" -o "$OUT/offloading/run.nc" \
+  --set simulation.duration="${DEMO_DURATION:-1200}"
+step "reference job: report (abreast report)" \
+  "$ABREAST" report "$OUT/offloading/run.nc" -o "$OUT/offloading/report.html"
+answers() {
+  "$PYTHON" - "$OUT/offloading/run.nc" <<'PY'
+import sys
+import numpy as np
+import netCDF4
+with netCDF4.Dataset(sys.argv[1]) as d:
+    d.set_auto_mask(False)
+    names = [str(s) for s in d["answer"][:]]
+    st = np.asarray(d["answer_statistics"][:], float)  # (answer, statistic: mean std min max mpm)
+    col = {str(s): i for i, s in enumerate(d["statistic"][:])}
+    def row(name):
+        return st[names.index(name)]
+    print("key answers of the reference job (statistics after the wave ramp; mpm = most probable maximum)")
+    arms = [str(a) for a in d["arm"][:]]
+    print("  arm joint loads |F| (kN): max / mpm")
+    for a in arms:
+        cells = []
+        for j in ("slew", "inboard", "outboard", "swivel"):
+            r = row(f"joint_force:{a}_{j}:magnitude")
+            cells.append(f"{j} {r[col['max']] / 1e3:6.1f}/{r[col['mpm']] / 1e3:6.1f}")
+        print(f"    {a}: " + "  ".join(cells))
+    ang = np.degrees(np.asarray(d["arm_angles"][:], float))  # (time, arm, angle)
+    alarm = np.asarray(d["arm_time_beyond_alarm"][:], float)
+    disc = np.asarray(d["arm_time_beyond_disconnect"][:], float)
+    for k, a in enumerate(arms):
+        rng = ", ".join(f"{n} {ang[:, k, i].min():.1f}..{ang[:, k, i].max():.1f}" for i, n in
+                        enumerate(("slew", "inboard", "outboard")))
+        print(f"  {a} envelope (deg): {rng}; beyond alarm {alarm[k].max():.1f} s, beyond disconnection {disc[k].max():.1f} s")
+    for q in ("fairlead_tension", "element_force"):
+        items = [n for n in names if n.startswith(q + ":")]
+        worst = max(items, key=lambda n: row(n)[col["max"]])
+        r = row(worst)
+        print(f"  largest {q}: {worst.split(':')[1]} max {r[col['max']] / 1e3:.0f} kN, mpm {r[col['mpm']] / 1e3:.0f} kN")
+    gw = np.asarray(d["gap_width"][:], float)
+    rel = np.asarray(d["relative_motion"][:], float)
+    print(f"  gap width {gw.min():.2f}..{gw.max():.2f} m (4.5 m at rest); relative yaw std {np.degrees(rel[:, 5].std()):.3f} deg")
+    dmg = np.asarray(d["fatigue_damage_per_hour"][:], float)
+    items = [str(s) for s in d["fatigue_item"][:]]
+    k = int(np.argmax(dmg))
+    print(f"  fatigue: largest damage per hour {dmg[k]:.3g} ({items[k]}): {1 / dmg[k] / 8766:.3g} years in this sea state")
+PY
+}
+step "reference job: key answers" answers
+
 echo
 echo "== wrote"
 echo "  results     $OUT/two_barges_fixed.nc, $OUT/single_barge_fixed.nc, $OUT/two_barges_fixed_damped.nc"
@@ -137,6 +194,8 @@ echo "  statistics  $OUT/stats_two_barges.{txt,csv}, $OUT/stats_single_barge.{tx
 echo "  table       $OUT/forces_table.{txt,csv}"
 echo "  damping lid $OUT/damping_lid.txt, $OUT/figures_damping/*.png (plain solid, damped dotted)"
 echo "  figures     $OUT/figures/*.png"
+echo "  reference   $OUT/offloading/run.nc (the run), $OUT/offloading/bem_coarse.nc (its BEM database)"
+echo "  report      $OUT/offloading/report.html (open it in a browser)"
 echo "== time"
 for s in "${STEPS[@]}"; do echo "  $s"; done
 printf '  %-54s %7.1f s\n' "total" "$(( $(now) - t0 ))e-9"
