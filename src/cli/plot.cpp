@@ -13,9 +13,6 @@
 // exit 2); a missing python3 or matplotlib is exit 1 with the package to install.
 // The script is found, in order, at $ABREAST_PLOT_SCRIPT, next to the installed command
 // (PREFIX/share/abreast/abreast_plot.py), then in the source tree the command was built from.
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -30,20 +27,18 @@
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
+#include "cli/python_script.hpp"
 #include "cli/options.hpp"
 #include "core/error.hpp"
 #include "io/dataset.hpp"
 #include "io/simulation_info.hpp"
 #include "io/stability_output.hpp"
 
-extern char** environ;
-
 namespace abreast::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kPython = "/usr/bin/python3";
 // Exit codes of abreast_plot.py: 2 bad input file, 3 a Python module is missing.
 constexpr int kScriptBadInput = 2;
 constexpr int kScriptMissingModule = 3;
@@ -54,38 +49,11 @@ struct Args {
 };
 
 fs::path find_script() {
-  if (const char* env = std::getenv("ABREAST_PLOT_SCRIPT"); env && *env) {
-    if (!fs::exists(env)) throw InputError("ABREAST_PLOT_SCRIPT", fmt::format("'{}' does not exist", env), "the path of abreast_plot.py");
-    return env;
-  }
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "abreast" / "abreast_plot.py";
-    if (fs::exists(installed)) return installed;
-  }
 #ifdef ABREAST_PLOT_SCRIPT_BUILD
-  if (fs::exists(ABREAST_PLOT_SCRIPT_BUILD)) return ABREAST_PLOT_SCRIPT_BUILD;
+  return find_python_script("abreast_plot.py", "ABREAST_PLOT_SCRIPT", ABREAST_PLOT_SCRIPT_BUILD);
+#else
+  return find_python_script("abreast_plot.py", "ABREAST_PLOT_SCRIPT", "");
 #endif
-  throw std::runtime_error(
-      "abreast_plot.py not found (expected PREFIX/share/abreast/abreast_plot.py next to the installed command, or "
-      "set ABREAST_PLOT_SCRIPT)");
-}
-
-[[noreturn]] void fail_environment(const std::string& what) {
-  std::cerr << "abreast: error: " << what << "\n";
-  std::exit(1);
-}
-
-int run_script(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 void check_results(const std::string& file, const std::string& where) {
@@ -141,9 +109,7 @@ void run(const Args& a) {
   std::error_code ec;
   fs::create_directories(a.output, ec);
   if (ec || !fs::is_directory(a.output)) throw InputError("-o " + a.output, "cannot create the directory", "a writable directory");
-  if (::access(kPython, X_OK) != 0) {
-    fail_environment(fmt::format("{} not found: install python3-matplotlib (scripts/setup.sh)", kPython));
-  }
+  require_python();
   const fs::path script = find_script();
   std::vector<std::string> args = {kPython, script.string(), a.file, "-o", a.output};
   if (!a.reference.empty()) args.insert(args.end(), {"--reference", a.reference});

@@ -12,9 +12,6 @@
 // destination and renames it over it (nothing partial is left).
 // The script is found at $ABREAST_REPORT_SCRIPT, next to the installed command
 // (PREFIX/share/abreast/abreast_report.py), then in the source tree the command was built from.
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -26,18 +23,16 @@
 #include <fmt/format.h>
 
 #include "cli/command.hpp"
+#include "cli/python_script.hpp"
 #include "core/error.hpp"
 #include "io/netcdf_file.hpp"
 #include "io/simulation_info.hpp"
-
-extern char** environ;
 
 namespace abreast::cli {
 namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kPython = "/usr/bin/python3";
 constexpr const char* kSimulationTitle = "abreast multibody simulation";  // io/simulation_output.cpp
 constexpr int kScriptBadInput = 2, kScriptMissingModule = 3;            // scripts/abreast_report.py
 
@@ -45,38 +40,12 @@ struct Args {
   std::string file, output;
 };
 
-[[noreturn]] void fail_environment(const std::string& what) {
-  std::cerr << "abreast: error: " << what << "\n";
-  std::exit(1);
-}
-
 fs::path find_script() {
-  if (const char* env = std::getenv("ABREAST_REPORT_SCRIPT"); env && *env) {
-    if (!fs::exists(env)) throw InputError("ABREAST_REPORT_SCRIPT", fmt::format("'{}' does not exist", env), "the path of abreast_report.py");
-    return env;
-  }
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  if (!ec) {
-    const fs::path installed = exe.parent_path().parent_path() / "share" / "abreast" / "abreast_report.py";
-    if (fs::exists(installed)) return installed;
-  }
 #ifdef ABREAST_REPORT_SCRIPT_BUILD
-  if (fs::exists(ABREAST_REPORT_SCRIPT_BUILD)) return ABREAST_REPORT_SCRIPT_BUILD;
+  return find_python_script("abreast_report.py", "ABREAST_REPORT_SCRIPT", ABREAST_REPORT_SCRIPT_BUILD);
+#else
+  return find_python_script("abreast_report.py", "ABREAST_REPORT_SCRIPT", "");
 #endif
-  fail_environment("abreast_report.py not found (expected PREFIX/share/abreast/abreast_report.py next to the installed "
-                   "command, or set ABREAST_REPORT_SCRIPT)");
-}
-
-int run_script(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (posix_spawn(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) return -1;
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) return -1;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 void run(const Args& a) {
@@ -93,7 +62,7 @@ void run(const Args& a) {
   const fs::path out = fs::absolute(a.output);
   if (!fs::is_directory(out.parent_path()))
     throw InputError("-o " + a.output, "directory '" + out.parent_path().string() + "' does not exist", "an existing directory");
-  if (::access(kPython, X_OK) != 0) fail_environment(fmt::format("{} not found: install python3-matplotlib (scripts/setup.sh)", kPython));
+  require_python();
   const fs::path script = find_script();
   const int rc = run_script({kPython, script.string(), a.file, "-o", out.string()});
   if (rc == 0) return;

@@ -41,7 +41,9 @@ std::string file_digest(const std::string& path) {
 }
 
 std::string scenario_inputs_digest(const Scenario& sc) {
-  return sc.floating ? file_digest(sc.floating->database_file) : std::string();
+  std::string d = sc.floating ? file_digest(sc.floating->database_file) : std::string();
+  for (const auto& f : sc.loading_files) d += "; loading: " + file_digest(f);  // none: as before
+  return d;
 }
 
 void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c, const SimulationRecord& record) {
@@ -133,7 +135,7 @@ void check_checkpoint(const Checkpoint& c, const Scenario& sc, const std::filesy
                      "the same scenario text");
   if (const std::string d = scenario_inputs_digest(sc); c.inputs_digest != d)
     throw InputError(sc.file,
-                     fmt::format("the hydrodynamic database '{}' differs from the one checkpoint '{}' was written "
+                     fmt::format("the hydrodynamic database '{}' or a loading case differs from the one checkpoint '{}' was written "
                                  "with ({} then, {} now)",
                                  sc.floating ? sc.floating->database_file : std::string(), ckpt, c.inputs_digest, d),
                      "the same database file");

@@ -42,9 +42,9 @@ struct Checkpoint {
   std::vector<std::string> warnings;                       ///< raised by the run so far
 };
 
-/// Size and hash of the file the scenario reads besides itself (the hydrodynamic
-/// database; not its path, which may be spelled otherwise from another directory); empty
-/// without one. The hash is std::hash of the bytes (64 bits): it tells
+/// Size and hash of the files the scenario reads besides itself (the hydrodynamic
+/// database, then the stability case of every body's `loading:`; not their paths, which may be
+/// spelled otherwise from another directory); empty without any. The hash is std::hash of the bytes (64 bits): it tells
 /// files apart, it is not a cryptographic check.
 std::string scenario_inputs_digest(const Scenario& scenario);
 /// "N bytes, hash H" of a file's bytes (std::hash, 64 bits), "unreadable" when it cannot be read.

@@ -30,6 +30,7 @@ struct Parser {
   const YamlReader& y;
   mbd::Model& model;
   FloatingScenario* floating = nullptr;  // with `hydrodynamics`
+  std::vector<std::string>* loading_files = nullptr;  // Scenario::loading_files
 
   std::string item(const std::string& list, std::size_t i) const { return list + "[" + std::to_string(i) + "]"; }
 
@@ -163,6 +164,7 @@ struct Parser {
         std::optional<double> rho;
         if (hydro_body) rho = floating->database.rho;
         const LoadedCondition lc = read_loading(y, loading, ctx + ".loading", rho, {"follow_transfer"});
+        if (loading_files) loading_files->push_back(lc.source.file);
         if (auto ms = follow_transfer(y, loading, ctx + ".loading", lc, static_cast<int>(i), hydro_body))
           model.mass_schedules.push_back(std::move(ms));
         if (hydro_body && std::abs(lc.properties.mass - b.mass) > 1e-9 * b.mass)
@@ -331,6 +333,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
                                           "hydrodynamics", "waves", "output_points", "line_types", "seabed", "current",
                                           "lines", "line_settle", "loading_arms", "relative_motion"});
   Parser p{y, s.model};
+  p.loading_files = &s.loading_files;
   p.simulation(s);
   // The water first: floating bodies take their defaults from the database.
   std::shared_ptr<FloatingScenario> floating = parse_hydrodynamics(y);

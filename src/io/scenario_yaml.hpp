@@ -91,6 +91,9 @@ struct RelativeMotion {
 };
 
 struct Scenario {
+  /// The stability cases bodies' `loading:` keys read (resolved paths, in body order): part of
+  /// a checkpoint's inputs digest (io/checkpoint.hpp), like the database.
+  std::vector<std::string> loading_files;
   /// Present with `relative_motion`.
   std::optional<RelativeMotion> relative_motion;
   /// Present with `simulation.equilibrium`.

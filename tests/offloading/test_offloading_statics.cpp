@@ -28,6 +28,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,25 @@
 namespace {
 
 using abreast::mbd::Vec3;
+
+// examples/offloading/offloading.yaml with its duration replaced (and its wave section removed
+// when `calm`).
+abreast::io::Scenario offloading_case(const std::string& duration, bool calm) {
+  const std::string file = std::string(ABREAST_SOURCE_DIR) + "/examples/offloading/offloading.yaml";
+  std::ifstream in(file);
+  std::stringstream buf;
+  buf << in.rdbuf();
+  std::string text = buf.str();
+  const std::string dur = "duration: 600.0";
+  if (text.find(dur) == std::string::npos) throw std::runtime_error(file + ": no '" + dur + "'");
+  text.replace(text.find(dur), dur.size(), duration);
+  if (calm) {
+    const std::size_t w0 = text.find("\nwaves:"), w1 = text.find("\noutput_points:");
+    if (w0 == std::string::npos || w1 == std::string::npos) throw std::runtime_error(file + ": no waves section");
+    text.erase(w0, w1 - w0);
+  }
+  return abreast::io::parse_scenario(text, file);
+}
 
 // Hand statics of every loading arm at the pose of record t: the arm's initial configuration
 // (points, hinge axes, COGs) carried with its bodies from t = 0 to record t.
@@ -79,16 +99,7 @@ std::vector<abreast::mbd::ArmStatics> settled_arm_statics(const abreast::io::Sce
 }
 
 TEST(OffloadingStatics, CalmSystemSettlesLinesMatchCatenaryHawsersBalanceFenders) {
-  const std::string file = std::string(ABREAST_SOURCE_DIR) + "/examples/offloading/offloading.yaml";
-  std::ifstream in(file);
-  ASSERT_TRUE(in.good()) << file;
-  std::stringstream buf;
-  buf << in.rdbuf();
-  std::string text = buf.str();
-  const std::string dur = "duration: 600.0";
-  ASSERT_NE(text.find(dur), std::string::npos);
-  text.replace(text.find(dur), dur.size(), "duration: 0.0");
-  const abreast::io::Scenario sc = abreast::io::parse_scenario(text, file);
+  const abreast::io::Scenario sc = offloading_case("duration: 0.0", false);
   ASSERT_TRUE(sc.equilibrium.has_value());
   const abreast::study::SimulationResult res = abreast::study::run_simulation(sc);
   const auto& m = res.summary.simulation;
@@ -184,20 +195,7 @@ TEST(OffloadingStatics, CalmSystemSettlesLinesMatchCatenaryHawsersBalanceFenders
 }
 
 TEST(OffloadingStatics, CalmSystemArmJointsCarryHandStaticsOfTheirWeight) {
-  const std::string file = std::string(ABREAST_SOURCE_DIR) + "/examples/offloading/offloading.yaml";
-  std::ifstream in(file);
-  ASSERT_TRUE(in.good()) << file;
-  std::stringstream buf;
-  buf << in.rdbuf();
-  std::string text = buf.str();
-  const std::string dur = "duration: 600.0";
-  ASSERT_NE(text.find(dur), std::string::npos);
-  text.replace(text.find(dur), dur.size(), "duration: 1.0");
-  const std::size_t w0 = text.find("\nwaves:"), w1 = text.find("\noutput_points:");
-  ASSERT_NE(w0, std::string::npos);
-  ASSERT_NE(w1, std::string::npos);
-  text.erase(w0, w1 - w0);  // calm water
-  const abreast::io::Scenario sc = abreast::io::parse_scenario(text, file);
+  const abreast::io::Scenario sc = offloading_case("duration: 1.0", true);
   ASSERT_TRUE(sc.arms);
   ASSERT_EQ(sc.arms->arms.size(), 4u);
   const abreast::study::SimulationResult res = abreast::study::run_simulation(sc);

@@ -38,6 +38,7 @@
 
 #include "core/error.hpp"
 #include "floating_support.hpp"
+#include "io/checkpoint.hpp"
 #include "io/dataset.hpp"
 #include "io/netcdf_file.hpp"
 #include "io/simulation_output.hpp"
@@ -277,6 +278,23 @@ TEST(FloatingTransfer, FollowTransferOffIsBitIdenticalAndAResumedRunIsBitIdentic
   resumed.set_data(data);
   for (int k = 120; k < 200; ++k) resumed.step();
   EXPECT_EQ(abreast::mbd::save_data(resumed.data()), full);
+}
+
+// A checkpoint's inputs digest (io::scenario_inputs_digest, checked on --resume) covers the
+// stability case a body's `loading:` reads: another transfer rate there changes the masses a
+// resumed run would see, so the digest must change with it (and not without a change).
+TEST(FloatingTransfer, CheckpointDigestCoversTheLoadingCase) {
+  const fs::path d = scratch("digest");
+  const std::string loading = "loading: {file: '" + (d / "stab.yaml").string() + "', ship: a, time_h: 0.0, follow_transfer: true}";
+  const auto digest = [&] {
+    return abreast::io::scenario_inputs_digest(abreast::io::parse_scenario(
+        floating_scenario("td_barge.nc", {"barge"}, "convolution", 0.01, 2.0, "", {loading}), (d / "scenario.yaml").string()));
+  };
+  write(d / "stab.yaml", stability_case(kRate, kTransferSeconds / 3600.0));
+  const std::string first = digest();
+  EXPECT_EQ(digest(), first);
+  write(d / "stab.yaml", stability_case(0.5 * kRate, kTransferSeconds / 3600.0));
+  EXPECT_NE(digest(), first);
 }
 
 TEST(FloatingTransfer, BadFollowTransferIsOneLocatedLine) {
