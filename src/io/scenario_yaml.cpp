@@ -102,11 +102,13 @@ struct Parser {
     if (const YAML::Node e = y.optional(sim, "equilibrium"); e.IsDefined()) equilibrium(e, s);
   }
 
-  // simulation.equilibrium: {method: dynamic_relaxation, tolerance, hold_time, max_time, damping_time}.
+  // simulation.equilibrium: {method: dynamic_relaxation, tolerance, hold_time, max_time, damping_time,
+  // pretension_tolerance, pretension_iterations}.
   void equilibrium(const YAML::Node& e, Scenario& s) const {
     const std::string ctx = "simulation.equilibrium";
     y.expect_map(e, ctx);
-    y.check_keys(e, ctx, {"method", "tolerance", "hold_time", "max_time", "damping_time"});
+    y.check_keys(e, ctx, {"method", "tolerance", "hold_time", "max_time", "damping_time", "pretension_tolerance",
+                          "pretension_iterations"});
     EquilibriumOptions o;
     if (y.optional(e, "method").IsDefined()) {
       const std::string m = y.required_string(e, "method", ctx);
@@ -123,6 +125,12 @@ struct Parser {
     o.hold_time = positive("hold_time", o.hold_time, "a time > 0 s");
     o.max_time = positive("max_time", o.max_time, "a time > 0 s");
     o.damping_time = positive("damping_time", o.damping_time, "a time > 0 s");
+    o.pretension_tolerance = positive("pretension_tolerance", o.pretension_tolerance, "a relative tolerance > 0");
+    const double iterations = y.optional_double(e, "pretension_iterations", ctx, o.pretension_iterations);
+    if (!(iterations >= 0.0 && iterations <= 1000.0 && iterations == std::floor(iterations)))
+      throw InputError(y.where(e["pretension_iterations"]), "key 'pretension_iterations' in " + ctx + " is not a count",
+                       "a whole number 0 ... 1000 of re-settles");
+    o.pretension_iterations = static_cast<int>(iterations);
     if (o.max_time / s.options.time_step > 1e7)
       throw InputError(y.where(e), ctx + " asks for more than 1e7 steps", "max_time / simulation.time_step <= 1e7");
     s.equilibrium = o;

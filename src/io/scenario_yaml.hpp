@@ -76,6 +76,8 @@ struct EquilibriumOptions {
   double hold_time = 20.0;     ///< s ... for this long
   double max_time = 3000.0;    ///< s of relaxation at most (then a warning)
   double damping_time = 10.0;  ///< τ, s: the added damping D = diag(m, m, m, I) / τ
+  double pretension_tolerance = 1e-3;  ///< hawsers with `pretension`: max |T/T_set − 1| at rest
+  int pretension_iterations = 10;      ///< ... re-settles at most
 };
 
 /// `relative_motion` (added for the reference job, io/scenario_relative.hpp): the motion of

@@ -146,6 +146,25 @@ void HawserForce::add_forces(const ForceState& s, GeneralizedForce& f) {
   f.add_force_at(a1_.body, T * g.u, g.x1);
 }
 
+void HawserForce::save_state(std::vector<double>& out) const {
+  out.push_back(magnitude_);
+  out.push_back(rest_length_);
+}
+
+void HawserForce::load_state(std::span<const double>& in) {
+  magnitude_ = take_state(in);
+  rest_length_ = take_state(in);
+}
+
+void HawserForce::retarget_rest_length() {
+  if (std::isnan(pretension_)) return;
+  const double e_target = curve_.inverse(pretension_);
+  const double e_now = magnitude_ > 0.0 ? curve_.inverse(magnitude_) : 0.0;
+  rest_length_ += e_now - e_target;
+  if (!(rest_length_ > 0.0))
+    throw std::invalid_argument(fmt::format("force '{}': its pretension {} N at rest needs a rest length ≤ 0", name(), pretension_));
+}
+
 double HawserForce::potential_energy(const ForceState& s) const {
   const Pose& P1 = s.pose(a1_.body);
   const Pose& P2 = s.pose(a2_.body);

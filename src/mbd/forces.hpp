@@ -98,6 +98,20 @@ class HawserForce : public TwoPointForce {
   double potential_energy(const ForceState& s) const override;
   double conservative_power(const ForceState& s) const override;
   double non_conservative_power(const ForceState& s) const override;
+  /// State: the last tension and the rest length (which a static equilibrium may have moved,
+  /// study/equilibrium.hpp), so that a resumed run continues with the same rope.
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
+
+  /// The set pretension, N (NaN: none).
+  double pretension() const { return pretension_; }
+  double rest_length() const { return rest_length_; }
+  /// Target tension at rest (the static equilibrium's pretension iteration): with the rope at
+  /// rest under its last tension T (l̇ = 0, so T = curve(l − L0) when T > 0), moves the rest
+  /// length to L0 + curve⁻¹(T) − curve⁻¹(pretension), which gives the pretension at the same
+  /// length l. A slack rope (T = 0, its length unknown ≤ L0) is shortened by
+  /// curve⁻¹(pretension). No-op without a pretension.
+  void retarget_rest_length();
 
  private:
   double tension(const Geometry& g) const;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "mbd/forces.hpp"
 #include "mbd/linear_force.hpp"
 
 namespace abreast::study {
@@ -62,18 +63,43 @@ EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& si
   const double h = s.options.time_step;
   const long max_steps = std::max(1L, std::lround(o.max_time / h));
   const long hold_steps = std::max(1L, std::lround(o.hold_time / h));
-  long below = 0;
-  for (long k = 1; k <= max_steps; ++k) {
-    relax.step();
-    r.steps = k;
-    r.speed = max_speed(relax.state(), rg);
-    if (!std::isfinite(r.speed)) throw std::invalid_argument("the equilibrium's relaxation diverged (NaN speeds)");
-    below = r.speed < o.tolerance ? below + 1 : 0;
-    if (below >= hold_steps) {
-      r.converged = true;
-      break;
+  // Steps until every body has stayed below the tolerance for hold_time (or max_time in all).
+  const auto settle = [&] {
+    long below = 0;
+    while (r.steps < max_steps) {
+      relax.step();
+      ++r.steps;
+      r.speed = max_speed(relax.state(), rg);
+      if (!std::isfinite(r.speed)) throw std::invalid_argument("the equilibrium's relaxation diverged (NaN speeds)");
+      below = r.speed < o.tolerance ? below + 1 : 0;
+      if (below >= hold_steps) return true;
     }
+    return false;
+  };
+  r.converged = settle();
+  // Hawsers with a pretension carry it at rest (as mooring packages' statics set target
+  // tensions): their rest lengths are moved to give the set tension at the settled length
+  // (HawserForce::retarget_rest_length) and the system settles again, until every such hawser
+  // is within pretension_tolerance of its set tension.
+  std::vector<mbd::HawserForce*> targets;
+  // (The relaxation's own elements, live: ForceElements hands out mutable elements.)
+  const mbd::ForceElements& live = relax.data().elements;
+  for (std::size_t e = 0; e < live.size(); ++e)
+    if (auto* hw = dynamic_cast<mbd::HawserForce*>(live[e]); hw && !std::isnan(hw->pretension())) targets.push_back(hw);
+  const auto pretension_error = [&] {
+    double worst = 0.0;
+    for (const auto* hw : targets) worst = std::max(worst, std::abs(hw->magnitude() / hw->pretension() - 1.0));
+    return worst;
+  };
+  r.pretension_error = pretension_error();
+  while (r.converged && !targets.empty() && r.pretension_error > o.pretension_tolerance &&
+         r.pretension_iterations < o.pretension_iterations) {
+    for (auto* hw : targets) hw->retarget_rest_length();
+    ++r.pretension_iterations;
+    r.converged = settle();
+    r.pretension_error = pretension_error();
   }
+  r.pretension_converged = targets.empty() || r.pretension_error <= o.pretension_tolerance;
   r.time = relax.time();
 
   // The rest state, and its residual: one more step from rest.

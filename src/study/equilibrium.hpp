@@ -18,6 +18,11 @@
 // the last force of the hawsers, fenders and springs, so that the record at t = 0 shows them)
 // and the constraint rows' state; every other element keeps its state at t = 0 (the radiation
 // memory at rest, the hydrostatic reference pose of the database), the time stays 0.
+// Pretension: a hawser with `pretension` carries it at rest: after the first settle its rest
+// length is moved so that its settled length gives the set tension and the system settles
+// again, until every such hawser is within `pretension_tolerance` (0.1 %) of its set value or
+// `pretension_iterations` (10) re-settles are spent; the rest lengths reach the run (the
+// hawsers' state). Measured on the reference job: see docs/offloading.md.
 // Residual: from that rest state one step of the relaxation model gives each body's
 // acceleration a = Δv/h (the damping does not act at v = 0): its largest |a| (m/s², and r_g|α|)
 // is the static residual the summary reports.
@@ -40,6 +45,9 @@ struct EquilibriumReport {
   double speed = 0.0;          ///< m/s: the largest body speed at the end
   double acceleration = 0.0;   ///< m/s²: the static residual (largest |a| + r_g|α| of the check step)
   bool converged = false;
+  int pretension_iterations = 0;  ///< re-settles with the hawsers' rest lengths moved to their pretension
+  double pretension_error = 0.0;  ///< max |T/T_set − 1| over the hawsers with a pretension, at rest
+  bool pretension_converged = true;
 };
 
 /// Relaxes scenario `s` (which must have `equilibrium`) and moves `sim` (a simulator of s.model

@@ -129,6 +129,12 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
     m.equilibrium_time = eq.time;
     m.equilibrium_speed = eq.speed;
     m.equilibrium_acceleration = eq.acceleration;
+    m.equilibrium_pretension_iterations = eq.pretension_iterations;
+    m.equilibrium_pretension_error = eq.pretension_error;
+    if (!eq.pretension_converged)
+      s.warnings.push_back(fmt::format("the hawsers' pretension at rest is {:.3g} off their set value after {} re-settles "
+                                       "(pretension_tolerance {:.3g})",
+                                       eq.pretension_error, eq.pretension_iterations, sc.equilibrium->pretension_tolerance));
     if (!eq.converged)
       s.warnings.push_back(fmt::format("the equilibrium had not settled after max_time = {} s (body speed {:.3g} m/s, "
                                        "tolerance {} m/s): the run starts from a state not at rest",

@@ -100,6 +100,8 @@ std::string simulation_json(const SimulationSummary& m) {
   if (m.equilibrium) {
     o.integer("equilibrium_steps", m.equilibrium_steps).number("equilibrium_time", m.equilibrium_time);
     o.number("equilibrium_speed", m.equilibrium_speed).number("equilibrium_acceleration", m.equilibrium_acceleration);
+    o.integer("equilibrium_pretension_iterations", m.equilibrium_pretension_iterations)
+        .number("equilibrium_pretension_error", m.equilibrium_pretension_error);
   }
   return o.str(2);
 }

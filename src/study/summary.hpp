@@ -122,6 +122,8 @@ struct SimulationSummary {
   double equilibrium_time = 0.0;       ///< s of relaxation
   double equilibrium_speed = 0.0;      ///< m/s, the largest body speed at its end
   double equilibrium_acceleration = 0.0;  ///< m/s², the static residual at the rest state
+  int equilibrium_pretension_iterations = 0;  ///< re-settles for the hawsers' pretension at rest
+  double equilibrium_pretension_error = 0.0;  ///< max |T/T_set − 1| of those hawsers at rest
 };
 
 struct Summary {

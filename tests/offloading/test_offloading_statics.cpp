@@ -13,11 +13,11 @@
 //   residual: |ΣF_y| ≤ 2 m a_res (m + A∞ ≤ 2 m for a ship in sway), |ΣM_z| ≤ 2 I_zz a_res / r_g;
 // - the loading arms' swivel loads (their hand statics, checked in the second test) are part of
 //   the carrier's balance: the arms push it 28 kN towards the FLNG.
-// Not asserted: that the hawsers and fenders keep their set pretension (100 kN) and preload
-// (40 kN) at rest. They carry them at the initial geometry (test_offloading_unit, 1e-12); at
-// rest the breast hawsers carry 83 kN and the fenders 42 kN: the arms' push and the ships'
-// heel move the carrier. abreast has no target-tension statics (rest lengths iterated until
-// the settled tensions are the set ones) yet; docs/offloading.md says so.
+// - the hawsers carry their set pretension (100 kN) at rest within the equilibrium's
+//   pretension_tolerance (1e-3: the iteration's stop criterion; the rest lengths are moved and
+//   the system re-settled, study/equilibrium.hpp); the summary counts the re-settles.
+// The fenders' preload (40 kN) holds at the initial geometry only (test_offloading_unit,
+// 1e-12): at rest they carry what the hawsers' and the arms' pull leaves them (about 47.5 kN).
 // Second test (issue 14, "Done when" 1 with the arms): after the relaxation, 1 s of calm water
 // (the wave section removed); every joint of the four loading arms (slew, inboard, outboard,
 // swivel) carries the hand statics of the arm's weight (mbd::arm_statics, its own reference
@@ -106,6 +106,9 @@ TEST(OffloadingStatics, CalmSystemSettlesLinesMatchCatenaryHawsersBalanceFenders
   for (const auto& w : res.summary.warnings) EXPECT_EQ(w.find("equilibrium"), std::string::npos) << w;
   EXPECT_TRUE(m.equilibrium);
   EXPECT_LT(m.equilibrium_acceleration, 1e-4);
+  EXPECT_GE(m.equilibrium_pretension_iterations, 1);  // the arms' push moves the carrier: the first settle is off
+  EXPECT_LE(m.equilibrium_pretension_error, sc.equilibrium->pretension_tolerance);
+  std::printf("pretension: %d re-settles, error %.3g\n", m.equilibrium_pretension_iterations, m.equilibrium_pretension_error);
   std::printf("equilibrium: %ld steps, %.1f s, speed %.3g m/s, residual %.3g m/s^2\n", m.equilibrium_steps,
               m.equilibrium_time, m.equilibrium_speed, m.equilibrium_acceleration);
   const abreast::io::SimulationRecord& r = res.record;
@@ -162,13 +165,14 @@ TEST(OffloadingStatics, CalmSystemSettlesLinesMatchCatenaryHawsersBalanceFenders
       const Vec3 f2 = -mag * (x2 - x1).normalized();
       F += f2;
       M += (x2 - c2).cross(f2);
-      std::printf("hawser %s at rest: %.4g N (set 1e5 N at t = 0)\n", fe.name.c_str(), mag);
+      std::printf("hawser %s at rest: %.7g N (pretension 1e5 N)\n", fe.name.c_str(), mag);
+      EXPECT_NEAR(mag, 1.0e5, sc.equilibrium->pretension_tolerance * 1.0e5) << fe.name;
     } else if (fe.type == abreast::mbd::ForceType::fender) {
       const Vec3 x2 = now2(fe.point2), f2 = mag * (R1 * fe.normal);
       F += f2;
       M += (x2 - c2).cross(f2);
       reactions += mag;
-      std::printf("fender %s at rest: %.4g N (preload 4e4 N at t = 0)\n", fe.name.c_str(), mag);
+      std::printf("fender %s at rest: %.5g N (preload 4e4 N at t = 0)\n", fe.name.c_str(), mag);
     }
   }
   // The loading arms' swivels: the manifold's load on the outboard arm is the hand statics'
