@@ -188,6 +188,8 @@ const std::vector<RecordSeries>& record_series() {
       {"node_position", &R::node_position},
       {"element_tension", &R::element_tension},
       {"arm_angles", &R::arm_angles},
+      {"relative_motion", &R::relative_motion},
+      {"gap_width", &R::gap_width},
   };
   return series;
 }

@@ -42,6 +42,9 @@ EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& si
   }
   // The calm model: without the wave-driven elements, with the relaxation damping.
   mbd::Model calm = model;
+  // Masses held at their t = 0 values (a followed cargo transfer would otherwise run on at the
+  // relaxation's own clock and the system never settle): the model's masses are those at t = 0.
+  calm.mass_schedules.clear();
   calm.elements.clear();
   for (const auto& e : model.elements)
     if (!wave_driven(e->type())) calm.elements.push_back(e);

@@ -44,9 +44,14 @@ std::string resolve(const io::YamlReader& y, const YAML::Node& node, const std::
   return p.string();
 }
 
-std::string identity_of(const std::string& text, const std::string& database_file) {
-  return fmt::format("abreast {}; scenario {}; database {}", ABREAST_VERSION, text_digest(text),
-                     database_file.empty() ? std::string("none") : io::file_digest(database_file));
+// The loading cases (the stability files of the bodies' `loading:` keys) count too: they set
+// the bodies' masses (io/loading_yaml.hpp).
+std::string identity_of(const std::string& text, const std::string& database_file,
+                        const std::vector<std::string>& loading_files) {
+  std::string id = fmt::format("abreast {}; scenario {}; database {}", ABREAST_VERSION, text_digest(text),
+                               database_file.empty() ? std::string("none") : io::file_digest(database_file));
+  for (const auto& f : loading_files) id += "; loading " + io::file_digest(f);
+  return id;
 }
 
 // The label ("case", "mesh bodies[0] ...") of the first line where two digests differ.
@@ -144,11 +149,23 @@ std::string scenario_identity(const std::string& scenario_file, const std::vecto
   if (y.root().IsMap())
     if (const YAML::Node h = y.optional(y.root(), "hydrodynamics"); h.IsDefined() && h.IsMap())
       if (const YAML::Node d = y.optional(h, "database"); d.IsDefined()) database = resolve(y, d, "database");
-  return identity_of(text + io::overrides_text(overrides), database);
+  // The bodies' loading cases, in body order as io::Scenario::loading_files (paths relative to
+  // the scenario, as io/loading_yaml.cpp resolves them).
+  std::vector<std::string> loading;
+  if (y.root().IsMap())
+    if (const YAML::Node b = y.optional(y.root(), "bodies"); b.IsDefined() && b.IsSequence())
+      for (const auto& body : b)
+        if (body.IsMap())
+          if (const YAML::Node l = body["loading"]; l.IsDefined() && l.IsMap() && l["file"].IsDefined() && l["file"].IsScalar()) {
+            std::filesystem::path p = l["file"].as<std::string>();
+            if (p.is_relative()) p = std::filesystem::path(scenario_file).parent_path() / p;
+            loading.push_back(p.string());
+          }
+  return identity_of(text + io::overrides_text(overrides), database, loading);
 }
 
 std::string scenario_identity(const io::Scenario& s) {
-  return identity_of(s.text, s.floating ? s.floating->database_file : std::string());
+  return identity_of(s.text, s.floating ? s.floating->database_file : std::string(), s.loading_files);
 }
 
 std::vector<NamedStatistic> default_statistics() {

@@ -136,7 +136,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
                                        "(pretension_tolerance {:.3g})",
                                        eq.pretension_error, eq.pretension_iterations, sc.equilibrium->pretension_tolerance));
     if (!eq.converged)
-      s.warnings.push_back(fmt::format("the equilibrium had not settled after max_time = {} s (body speed {:.3g} m/s, "
+      s.warnings.push_back(fmt::format("the equilibrium had not settled after max_time = {} s in all (body speed {:.3g} m/s, "
                                        "tolerance {} m/s): the run starts from a state not at rest",
                                        sc.equilibrium->max_time, eq.speed, sc.equilibrium->tolerance));
     // The record at t = 0 takes the relaxed lines' outputs.
