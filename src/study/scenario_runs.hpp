@@ -17,8 +17,13 @@
 //    each named statistic of each quantity of its run file (run_quantities). Runs whose file
 //    has the run's identity are not recomputed (a killed sweep resumes); every row is computed
 //    from the run file, so a resumed sweep writes the same table as an unbroken one.
-// Statistics (placeholders for src/post's, same interface): std = sqrt(Σ(x − x̄)²/N) over the
-// N recorded samples (t = 0 included, population form), max = the largest sample (signed).
+// Statistics of sweep.csv (default_statistics; the table's own contract, INTERFACES.md "Runs
+// of a scenario"): std = sqrt(Σ(x − x̄)²/N) over all N recorded samples (t = 0 included,
+// population form), max = the largest sample (signed; NaN when any sample is NaN, so that a
+// diverged run shows in the table). They differ on purpose from the run's answers
+// (post::statistics via study/run_answers.hpp: the window after the wave ramp, NaN samples
+// skipped, with the most probable maximum); a caller wanting those passes its own
+// NamedStatistic list to run_sweep.
 // Depends on: io (scenario, case, dataset, simulation output, checkpoint digests), study
 // (frequency and simulation studies).
 #pragma once
