@@ -20,7 +20,12 @@ Sections, each written only when the file has what it needs (the rest is skipped
   elements       element_force of the springs, hawsers and fenders the answers list
   statistics     the answers table (answer_*: mean, std, min, max, mpm per quantity)
   fatigue        fatigue_* (T-N curve, damage over the window, per hour, life in years)
-  transfer       body_mass (time, body) and body_cog (time, body, xyz) along a cargo transfer,
+  transfer       the stability along the transfer (stability_*: the run's bodies name a loading
+                 case with a transfer): the table per transfer time and ship (displacement,
+                 draft, heel, trim, KG, GM, GM fluid, GZ max = the largest sample of the curve,
+                 the angle of maximum GZ criterion's value, criteria passed, whether the run
+                 covers that time) and a figure of GZ at up to 4 transfer times per ship;
+                 body_mass (time, body) and body_cog (time, body, xyz) along a cargo transfer,
                  a table at up to 7 instants; gz (.., heel) against heel when the file has it
 The output is written to a temporary file beside the destination and renamed over it.
 Exit codes: 0 done, 2 bad input file, 3 a Python module is missing.
@@ -331,12 +336,67 @@ def section_fatigue(r):
                                               "cycles", "damage", "damage per hour", "life (years, this sea state)"], rows)
 
 
+def stability_along_transfer(r):
+    """The stability table and GZ curves along the transfer (stability_* of io/stability_output.hpp)."""
+    hours = r.array("stability_time")
+    ships = strings(r.v["stability_ship"])
+    heel = r.array("stability_heel_deg")
+    gz = r.array("stability_gz")  # time, ship, heel
+    crit = strings(r.v["stability_criterion"])
+    passed = np.asarray(r.v["stability_criterion_pass"][:], dtype=int)  # time, ship, criterion
+    value = r.array("stability_criterion_value")
+    covered = {}
+    if r.has("stability_body", "stability_run_start_h"):
+        for b, ship in enumerate(strings(r.v["stability_body_ship"])):
+            covered[ship] = (float(r.v["stability_run_start_h"][b]), float(r.v["stability_run_end_h"][b]),
+                             int(r.v["stability_follow_transfer"][b]), strings(r.v["stability_body"])[b])
+    out = ""
+    notes = [f"{name} (ship {ship}): transfer {num(a)} … {num(b_)} h"
+             + (" (its masses follow the transfer)" if f else " (its masses held at the start)")
+             for ship, (a, b_, f, name) in covered.items()]
+    out += (f"<p>Stability case {html.escape(str(r.attr('stability_case_file')))}; the run covers "
+            + html.escape("; ".join(notes) or "no body of it") + ". First failure: "
+            + html.escape(str(r.attr("stability_first_failure")) or "none") + "</p>\n")
+    angle = crit.index("angle of maximum GZ") if "angle of maximum GZ" in crit else -1
+    rows = []
+    for k, t in enumerate(hours):
+        for s, ship in enumerate(ships):
+            ev = passed[k, s] >= 0
+            a, b_ = covered.get(ship, (math.nan, math.nan, 0, ""))[:2]
+            rows.append([num(t), ship, num(r.v["stability_displacement"][k, s] / 1e3, 7), num(r.v["stability_draft"][k, s]),
+                         num(math.degrees(r.v["stability_equilibrium_heel"][k, s]), 3),
+                         num(math.degrees(r.v["stability_equilibrium_trim"][k, s]), 3), num(r.v["stability_KG"][k, s]),
+                         num(r.v["stability_GM"][k, s]), num(r.v["stability_GM_fluid"][k, s]), num(np.max(gz[k, s])),
+                         num(value[k, s, angle]) if angle >= 0 and passed[k, s, angle] >= 0 else "",
+                         f"{int(np.sum(passed[k, s] == 1))}/{int(np.sum(ev))}",
+                         "yes" if a - 1e-9 <= t <= b_ + 1e-9 else ""])
+    out += table_html("stability-table", ["t (h)", "ship", "displacement (t)", "draft (m)", "heel (deg)", "trim (deg)",
+                                          "KG (m)", "GM (m)", "GM fluid (m)", "GZ max (m)", "angle of GZ max (deg)",
+                                          "criteria passed", "in the run"], rows)
+    fig, axes = plt.subplots(1, len(ships), figsize=(5.5 * len(ships), 3.5), squeeze=False)
+    picks = sorted(set(np.linspace(0, len(hours) - 1, min(4, len(hours))).round().astype(int)))
+    for s, ship in enumerate(ships):
+        ax = axes[0, s]
+        for k in picks:
+            ax.plot(heel, gz[k, s], lw=0.9, label=f"t = {num(hours[k])} h")
+        ax.set_xlabel("heel (deg)")
+        ax.set_ylabel("GZ (m)")
+        ax.set_title(ship)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    out += figure_html(fig, "GZ along the transfer: curves at several transfer times, per ship")
+    return out
+
+
 def section_transfer(r):
     out = "<h2 id='transfer'>Stability along the transfer</h2>\n"
     have_mass = r.has("body_mass")
     have_gz = r.has("gz", "heel")
-    if not have_mass and not have_gz:
-        return out + skipped("No transfer in this run (body_mass, gz).")
+    have_stability = r.has("stability_time", "stability_gz", "stability_ship")
+    if not have_mass and not have_gz and not have_stability:
+        return out + skipped("No transfer in this run (body_mass, gz, stability_*).")
+    if have_stability:
+        out += stability_along_transfer(r)
     if have_mass:
         mass = r.array("body_mass")  # time, body
         cog = r.array("body_cog") if r.has("body_cog") else None

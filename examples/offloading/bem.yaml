@@ -8,16 +8,12 @@ bodies:
     mesh: {ship: {length: 430.0, beam: 66.0, depth: 36.0, draft: 15.0, block_coefficient: 0.95,
                   bilge_radius: 3.0, parallel_midbody: 0.8, stations: 144, girth: 24}}
     position: [0.0, 0.0, 0.0]            # origin on the waterline at midship, centreline
-    center_of_gravity: [0.0, 0.0, 5.79]  # KG 20.79 m: stability.yaml at t = 0
-    mass: displaced
-    radii_of_gyration: [23.1, 107.5, 107.5]   # 0.35 B, 0.25 L, 0.25 L
+    loading: {file: stability.yaml, ship: flng}   # mass, COG (KG 20.786 m) and inertia of the loading condition at t = 0
   - name: lngc                   # 175,000 m3 LNG carrier: 295 x 46.4 m, depth 26.2 m, draft 11.5 m, CB 0.76
     mesh: {ship: {length: 295.0, beam: 46.4, depth: 26.2, draft: 11.5, block_coefficient: 0.76,
                   bilge_radius: 2.5, stations: 100, girth: 16}}
     position: [0.0, 60.7, 0.0]           # 33 + 4.5 + 23.2 m to port: a 4.5 m gap between the sides
-    center_of_gravity: [0.0, 0.0, 1.5]   # KG 13.0 m: stability.yaml at t = 0
-    mass: displaced
-    radii_of_gyration: [16.2, 73.75, 73.75]   # 0.35 B, 0.25 L, 0.25 L
+    loading: {file: stability.yaml, ship: lngc}   # mass, COG (KG 13.001 m) and inertia of the loading condition at t = 0
 frequencies: {start: 0.1, stop: 1.6, step: 0.025, include: [inf]}
 headings_deg: [0, 30, 60, 90, 120, 150, 165, 180]
 damping_lid: {region: gap, epsilon: 0.02}   # the gap's free surface, damped (piston-mode peaks)

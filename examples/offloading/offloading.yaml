@@ -20,14 +20,16 @@ hydrodynamics:
   database: bem_coarse.nc
   radiation: convolution
 bodies:
-  - name: flng                      # mass, inertia, COG from the database (mass: displaced)
+  - name: flng                      # mass, inertia, COG: the loading condition (as the database's), following the transfer
     hydrodynamic_body: flng
+    loading: {file: stability.yaml, ship: flng, time_h: 0.0, follow_transfer: true}
     hull_box: {min: [-215.0, -33.0, -24.0], max: [215.0, 33.0, 12.0]}   # body axes about the COG
     viscous_damping:                # roll: 5 % of critical (assumed; docs/offloading.md)
       linear: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],
                [0, 0, 0, 1.145e10, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
   - name: lngc
     hydrodynamic_body: lngc
+    loading: {file: stability.yaml, ship: lngc, time_h: 0.0, follow_transfer: true}
     hull_box: {min: [-147.5, -23.2, -16.0], max: [147.5, 23.2, 10.2]}
     viscous_damping:
       linear: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],

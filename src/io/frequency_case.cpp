@@ -183,6 +183,8 @@ void parse_loading(const YamlReader& y, const YAML::Node& node, const std::strin
       }
     } else if (body.mesh.kind == MeshSource::Kind::sphere) {
       mesh_draft = body.mesh.radius - body.mesh.center.z();
+    } else if (body.mesh.kind == MeshSource::Kind::mesh) {  // `mesh: {ship: ...}`: the wetted hull, keel lowest
+      mesh_draft = -body.mesh.mesh.bounds().first.z();
     }
     body.center_of_gravity = mp.center_of_gravity - Eigen::Vector3d(0, 0, mesh_draft);
     body.inertia = mp.inertia;

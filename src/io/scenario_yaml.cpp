@@ -31,6 +31,7 @@ struct Parser {
   mbd::Model& model;
   FloatingScenario* floating = nullptr;  // with `hydrodynamics`
   std::vector<std::string>* loading_files = nullptr;  // Scenario::loading_files
+  std::vector<BodyLoading>* body_loading = nullptr;   // Scenario::body_loading
 
   std::string item(const std::string& list, std::size_t i) const { return list + "[" + std::to_string(i) + "]"; }
 
@@ -173,8 +174,11 @@ struct Parser {
         if (hydro_body) rho = floating->database.rho;
         const LoadedCondition lc = read_loading(y, loading, ctx + ".loading", rho, {"follow_transfer"});
         if (loading_files) loading_files->push_back(lc.source.file);
-        if (auto ms = follow_transfer(y, loading, ctx + ".loading", lc, static_cast<int>(i), hydro_body))
-          model.mass_schedules.push_back(std::move(ms));
+        auto ms = follow_transfer(y, loading, ctx + ".loading", lc, static_cast<int>(i), hydro_body);
+        if (body_loading)
+          body_loading->push_back({b.name, lc.source.file, lc.source.ship, lc.source.time_h.value_or(0.0), ms != nullptr,
+                                   lc.transfer.has_value()});
+        if (ms) model.mass_schedules.push_back(std::move(ms));
         if (hydro_body && std::abs(lc.properties.mass - b.mass) > 1e-9 * b.mass)
           throw InputError(y.where(loading), fmt::format("the loading condition of {}.loading has {:.10g} kg, the database's "
                                                          "body {:.10g} kg",
@@ -342,6 +346,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
                                           "lines", "line_settle", "loading_arms", "relative_motion"});
   Parser p{y, s.model};
   p.loading_files = &s.loading_files;
+  p.body_loading = &s.body_loading;
   p.simulation(s);
   // The water first: floating bodies take their defaults from the database.
   std::shared_ptr<FloatingScenario> floating = parse_hydrodynamics(y);

@@ -92,10 +92,23 @@ struct RelativeMotion {
   std::vector<GapStation> gaps;
 };
 
+/// A body's `loading:` key as read (io/loading_yaml.hpp), for the stability along the transfer
+/// of the run (study/run_stability.hpp).
+struct BodyLoading {
+  std::string body;                 ///< the scenario's body
+  std::string file;                 ///< the stability case, resolved
+  std::string ship;                 ///< its ship
+  double time_h = 0.0;              ///< `time_h` (0 without it), h along the case's transfer
+  bool follow_transfer = false;     ///< `follow_transfer: true`
+  bool transfer = false;            ///< the case has a transfer
+};
+
 struct Scenario {
   /// The stability cases bodies' `loading:` keys read (resolved paths, in body order): part of
   /// a checkpoint's inputs digest (io/checkpoint.hpp), like the database.
   std::vector<std::string> loading_files;
+  /// The bodies' `loading:` keys, in body order.
+  std::vector<BodyLoading> body_loading;
   /// Present with `relative_motion`.
   std::optional<RelativeMotion> relative_motion;
   /// Present with `simulation.equilibrium`.

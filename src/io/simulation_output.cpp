@@ -475,6 +475,7 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       nc.put(v_k, kv);
     }
     write_run_answers(nc, attr.answers);  // io/run_answers_output.hpp
+    write_run_stability(nc, attr.stability);  // io/stability_output.hpp
   });
 }
 

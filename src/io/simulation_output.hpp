@@ -33,6 +33,7 @@
 #include <Eigen/Core>
 
 #include "io/run_answers_output.hpp"
+#include "io/stability_output.hpp"
 #include "mbd/simulator.hpp"
 #include "mooring/line.hpp"
 #include "timedomain/floating.hpp"
@@ -134,6 +135,9 @@ struct OutputAttributes {
   std::vector<std::string> warnings;
   /// Statistics and fatigue of the run (study/run_answers.hpp), written when not empty.
   RunAnswers answers;
+  /// The stability along the transfer (study/transfer_stability.hpp; io/stability_output.hpp
+  /// "In a simulation file"), written when not empty.
+  RunStability stability;
   /// What the run was made from (study::scenario_identity: scenario text with its overrides,
   /// input files, abreast version): global attribute `scenario_identity` when not empty. A
   /// sweep reuses a run file whose identity is the run's (study/scenario_runs.hpp).

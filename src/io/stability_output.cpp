@@ -200,6 +200,67 @@ void write_stability_netcdf(const std::filesystem::path& path, const StabilityTa
   });
 }
 
+void write_run_stability(NetcdfFile& f, const RunStability& s) {
+  if (s.empty()) return;
+  const StabilityTable& t = s.table;
+  for (const auto& b : t.transfer) check_sizes(t, b);
+  if (t.transfer.size() != t.time.size()) throw std::logic_error("stability table: transfer blocks and times differ");
+  const std::size_t nb = s.bodies.size();
+  if (s.body_ships.size() != nb || s.run_start_h.size() != nb || s.run_end_h.size() != nb || s.follow_transfer.size() != nb)
+    throw std::logic_error("run stability: per-body columns of different lengths");
+  const int dt = f.define_dimension("stability_time", t.time.size());
+  const int ds = f.define_dimension("stability_ship", t.ships.size());
+  const int dh = f.define_dimension("stability_heel", t.heels.size());
+  const int dc = f.define_dimension("stability_criterion", t.criteria.size());
+  const int dbody = f.define_dimension("stability_body", nb);
+  const auto described = [&](int v, const std::string& units, const std::string& what) {
+    if (!units.empty()) f.put_attribute(v, "units", units);
+    f.put_attribute(v, "long_name", what);
+    return v;
+  };
+  const int v_time = described(f.define_double("stability_time", {dt}), "h", "time since the start of the cargo transfer");
+  const int v_ship = described(f.define_string("stability_ship", {ds}), "", "ships of the stability case");
+  const int v_heel = described(f.define_double("stability_heel", {dh}), "rad", "heel of the GZ curve, positive starboard down");
+  const int v_heel_deg = described(f.define_double("stability_heel_deg", {dh}), "degree", "heel of the GZ curve in degrees");
+  const int v_crit = described(f.define_string("stability_criterion", {dc}), "", "criterion names (IMO 2008 IS Code Part A)");
+  const int v_unit = described(f.define_string("stability_criterion_unit", {dc}), "",
+                               "units of stability_criterion_value, _required and _margin");
+  const int v_kind = described(f.define_string("stability_criterion_limit_type", {dc}), "",
+                               "minimum: passes when value >= required; maximum: when value <= required");
+  const Vars vars = define_block(f, "stability_", {dt}, ds, dh, dc);
+  const int v_body = described(f.define_string("stability_body", {dbody}), "", "bodies of the run with a loading: key");
+  const int v_body_ship = described(f.define_string("stability_body_ship", {dbody}), "", "the body's ship in the stability case");
+  const int v_start = described(f.define_double("stability_run_start_h", {dbody}), "h",
+                                "transfer time at the run's start (the body's loading time_h)");
+  const int v_end = described(f.define_double("stability_run_end_h", {dbody}), "h",
+                              "transfer time at the run's end: time_h + duration / 3600 (not clipped at the schedule's end)");
+  const int v_follow = described(f.define_int("stability_follow_transfer", {dbody}), "1",
+                                 "1: the body's mass properties follow the transfer in the run; 0: they stay at time_h");
+  const int G = NetcdfFile::kGlobal;
+  f.put_attribute(G, "stability_case_file", t.case_file);
+  f.put_attribute(G, "stability_first_failure_time", t.first_failure_time);
+  f.put_attribute(G, "stability_first_failure", t.first_failure);
+  f.put(v_time, t.time);
+  f.put(v_ship, t.ships);
+  f.put(v_heel, t.heels);
+  std::vector<double> deg;
+  for (double h : t.heels) deg.push_back(h * (180.0 / M_PI));
+  f.put(v_heel_deg, deg);
+  f.put(v_crit, t.criteria);
+  f.put(v_unit, t.criterion_units);
+  std::vector<std::string> kind;
+  for (bool m : t.criterion_maximum) kind.emplace_back(m ? "maximum" : "minimum");
+  f.put(v_kind, kind);
+  std::vector<const StabilityBlock*> blocks;
+  for (const auto& b : t.transfer) blocks.push_back(&b);
+  put_block(f, vars, t, blocks);
+  f.put(v_body, s.bodies);
+  f.put(v_body_ship, s.body_ships);
+  f.put(v_start, s.run_start_h);
+  f.put(v_end, s.run_end_h);
+  f.put(v_follow, s.follow_transfer);
+}
+
 std::string stability_csv(const StabilityTable& t) {
   std::string out = "time_h,ship,displacement_kg,draft_m,heel_deg,trim_deg,KG_m,GM_m,GM_fluid_m";
   for (std::size_t c = 0; c < t.criteria.size(); ++c)

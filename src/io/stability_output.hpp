@@ -20,6 +20,21 @@
 //   time_h,ship,displacement_kg,draft_m,heel_deg,trim_deg,KG_m,GM_m,GM_fluid_m,
 //   <criterion> margin (<unit>)...,all_pass
 // A criterion not evaluated for a ship is an empty cell; all_pass is 1 or 0.
+// In a simulation file (RUN.nc of `abreast simulate`, when the scenario's bodies have `loading:`
+// with a stability case that has a transfer; study/transfer_stability.hpp): the same transfer
+// columns with the prefix stability_ and dims stability_time (h), stability_ship,
+// stability_heel, stability_criterion — stability_time(stability_time), stability_ship,
+// stability_heel (rad), stability_heel_deg, stability_criterion, stability_criterion_unit,
+// stability_criterion_limit_type; stability_displacement, stability_draft,
+// stability_equilibrium_heel, stability_equilibrium_trim, stability_KG, stability_GM,
+// stability_GM_fluid (stability_time, stability_ship), stability_gz (stability_time,
+// stability_ship, stability_heel), stability_criterion_value, _required, _margin, _pass
+// (stability_time, stability_ship, stability_criterion); and per body with `loading:` (dim
+// stability_body: the bodies' names) stability_body_ship (string), stability_run_start_h and
+// stability_run_end_h (h: the part of the transfer the run covers, time_h … time_h +
+// duration/3600, not clipped at the schedule's end) and stability_follow_transfer (1 when the
+// body's masses follow it, 0 when they stay at time_h); global attributes stability_case_file,
+// stability_first_failure_time (h, NaN: none), stability_first_failure.
 // Errors: an output path that cannot be written is an InputError naming it (exit 2), and no
 // partial file is left (the temporary file is removed).
 // Depends on: io/netcdf_file, core (atomic_file, InputError).
@@ -56,6 +71,20 @@ struct StabilityTable {
   /// margin = value − required (minimum) or required − value (maximum); NaN when not evaluated.
   double margin(const StabilityBlock& b, std::size_t ship, std::size_t criterion) const;
 };
+
+/// The stability along the transfer of a simulation run (its table has a transfer) and which
+/// part of the transfer each body with `loading:` covers.
+struct RunStability {
+  StabilityTable table;
+  std::vector<std::string> bodies, body_ships;  ///< (body)
+  std::vector<double> run_start_h, run_end_h;   ///< (body), h along the transfer
+  std::vector<int> follow_transfer;             ///< (body): 1 or 0
+  bool empty() const { return table.time.empty(); }
+};
+
+class NetcdfFile;
+/// Defines and writes the stability_ variables above into an open file; nothing when `s` is empty.
+void write_run_stability(NetcdfFile& f, const RunStability& s);
 
 /// @throws InputError naming the path when it cannot be written (nothing is left there).
 void write_stability_netcdf(const std::filesystem::path& path, const StabilityTable& t);

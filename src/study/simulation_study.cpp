@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <stdexcept>
 
@@ -16,6 +17,7 @@
 #include "io/checkpoint.hpp"
 #include "mbd/simulator.hpp"
 #include "study/run_answers.hpp"
+#include "study/transfer_stability.hpp"
 #include "study/arm_envelope.hpp"
 #include "study/equilibrium.hpp"
 
@@ -67,7 +69,13 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   } catch (const std::invalid_argument& e) {
     throw InputError(sc.file, e.what(), "a consistent scenario");
   }
-  SimulationResult result{io::SimulationRecord(sc.model), {}, {}};
+  SimulationResult result{io::SimulationRecord(sc.model), {}, {}, {}};
+  // The stability along the transfer (bodies with `loading:`) does not depend on the run: on a
+  // thread of its own beside the single-threaded stepping (study/transfer_stability.hpp).
+  std::vector<std::string> stability_warnings;
+  std::future<io::RunStability> stability;
+  if (has_transfer_stability(sc))
+    stability = std::async(std::launch::async, [&sc, &stability_warnings] { return transfer_stability_table(sc, stability_warnings); });
   Summary& s = result.summary;
   SimulationSummary& m = s.simulation;
   s.study = "simulation";
@@ -346,6 +354,11 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
       break;
   }
   result.answers = run_answers(sc, record);  // study/run_answers.hpp
+  if (stability.valid()) {  // study/transfer_stability.hpp, run beside the stepping
+    result.stability = stability.get();
+    set_run_coverage(result.stability, m.duration);
+    s.warnings.insert(s.warnings.end(), stability_warnings.begin(), stability_warnings.end());
+  }
   s.answers_json = io::run_answers_json(result.answers);
   s.total_time = seconds_since(t0) + floating_setup;
   s.peak_memory_mb = peak_memory_mb();
@@ -368,6 +381,7 @@ io::OutputAttributes output_attributes(const std::string& scenario_file, const S
 io::OutputAttributes output_attributes(const std::string& scenario_file, const SimulationResult& r) {
   io::OutputAttributes a = output_attributes(scenario_file, r.summary);
   a.answers = r.answers;
+  a.stability = r.stability;
   return a;
 }
 

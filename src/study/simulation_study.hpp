@@ -53,6 +53,9 @@ struct SimulationResult {
   Summary summary;
   /// Statistics and fatigue of the run (study/run_answers.hpp); also summary.answers_json.
   io::RunAnswers answers;
+  /// The stability along the transfer when the bodies have `loading:` with a transfer
+  /// (study/transfer_stability.hpp); empty otherwise.
+  io::RunStability stability;
 };
 
 /// Runs scenario `s` (io::read_scenario). Throws abreast::InputError for a model the

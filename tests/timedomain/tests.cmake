@@ -63,3 +63,13 @@ foreach(t decay irregular energy coupling bad_input restart mooring transfer)
   gtest_discover_tests(test_floating_${t} PROPERTIES LABELS validation FIXTURES_REQUIRED timedomain_databases
     DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The stability along the transfer in the run's file (issue 14): identity with run_stability
+# through RUN.nc, and none without loading.
+add_executable(test_floating_run_stability ${CMAKE_CURRENT_LIST_DIR}/test_floating_run_stability.cpp)
+target_compile_options(test_floating_run_stability PRIVATE ${ABREAST_WARNINGS})
+target_include_directories(test_floating_run_stability PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)
+target_compile_definitions(test_floating_run_stability PRIVATE ABREAST_TD_DATABASES="${ABREAST_TD_DATABASES}")
+target_link_libraries(test_floating_run_stability PRIVATE abreast_study abreast_io abreast_timedomain GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_floating_run_stability PROPERTIES LABELS validation FIXTURES_REQUIRED timedomain_databases
+  DISCOVERY_TIMEOUT 60)
