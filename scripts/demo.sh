@@ -183,6 +183,14 @@ with netCDF4.Dataset(sys.argv[1]) as d:
     items = [str(s) for s in d["fatigue_item"][:]]
     k = int(np.argmax(dmg))
     print(f"  fatigue: largest damage per hour {dmg[k]:.3g} ({items[k]}): {1 / dmg[k] / 8766:.3g} years in this sea state")
+    if "stability_time" in d.variables:  # the stability along the transfer (bodies with loading:)
+        th = np.asarray(d["stability_time"][:], float)
+        gmf = np.asarray(d["stability_GM_fluid"][:], float)  # (time, ship)
+        ok = np.asarray(d["stability_criterion_pass"][:], int)  # (time, ship, criterion)
+        cells = [f"{s} GM fluid {gmf[0, i]:.2f} -> {gmf[-1, i]:.2f} m" for i, s in enumerate(str(x) for x in d["stability_ship"][:])]
+        print(f"  stability over the {th[-1]:g} h transfer: " + ", ".join(cells) +
+              f"; IMO criteria {'all pass' if (ok != 0).all() else 'first failure ' + d.stability_first_failure}; "
+              f"the run covers {d['stability_run_start_h'][0]:g}..{d['stability_run_end_h'][0]:.3g} h")
 PY
 }
 step "reference job: key answers" answers

@@ -22,23 +22,23 @@ hydrodynamics:
 bodies:
   - name: flng                      # mass, inertia, COG: the loading condition (as the database's), following the transfer
     hydrodynamic_body: flng
-    loading: {file: stability.yaml, ship: flng, time_h: 0.0, follow_transfer: true}
+    loading: {file: stability.yaml, ship: flng, time_h: 0.0}
     hull_box: {min: [-215.0, -33.0, -24.0], max: [215.0, 33.0, 12.0]}   # body axes about the COG
     viscous_damping:                # roll: 5 % of critical (assumed; docs/offloading.md)
       linear: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],
-               [0, 0, 0, 1.145e10, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
+               [0, 0, 0, 1.012e10, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
   - name: lngc
     hydrodynamic_body: lngc
-    loading: {file: stability.yaml, ship: lngc, time_h: 0.0, follow_transfer: true}
+    loading: {file: stability.yaml, ship: lngc, time_h: 0.0}
     hull_box: {min: [-147.5, -23.2, -16.0], max: [147.5, 23.2, 10.2]}
     viscous_damping:
       linear: [[0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],
-               [0, 0, 0, 1.765e9, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
+               [0, 0, 0, 9.867e8, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0]]
 # Four marine loading arms 5 m apart along x (arm1 aft ... arm4 forward), docs/loading_arms.md:
 # a riser slewing on the FLNG's port deck (deck 21 m above the waterline, 3 m in from the side:
 # y = 30 m), inboard and outboard arms on horizontal hinges, the coupler on a swivel at the
 # carrier's manifold (deck 14.7 m above the waterline plus a 1 m flange, 3 m in from the
-# carrier's side: y = 40.5 m). Points are in each body's axes about its COG (FLNG COG 5.79 m,
+# carrier's side: y = 40.5 m). Points are in each body's axes about its COG (FLNG COG 5.786 m,
 # carrier COG 1.5 m above the waterline; carrier centreline y = 60.7 m). Masses, lengths and
 # the counterweight are assumptions of the order of a 16" arm (vendor figures are not public).
 loading_arms:

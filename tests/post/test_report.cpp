@@ -6,7 +6,9 @@
 // size, > 0), #render-check counts them all decoded, and the sections' tables are there.
 // The page is self-contained: no src= or href= other than data: URIs and #anchors.
 // Skipped, saying so, only when chromium is not installed (ctest label `chromium`).
-// Also: a file that is not a simulation is one line and exit 2, and nothing is written.
+// A third run has the stability along the transfer (a barge with `loading:`): its table and
+// GZ figure are there. Also: a file that is not a simulation is one line and exit 2, and
+// nothing is written.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -121,6 +123,63 @@ TEST(CliReport, LoadingArmAndMooringChainRenderInHeadlessChromium) {
   for (const char* id : {"statistics-fairlead_tension", "statistics-anchor_tension", "fatigue-table"})
     EXPECT_NE(chain_dom.find(std::string("<table id=\"") + id + "\""), std::string::npos) << id;
   EXPECT_NE(chain_dom.find("<td>chain_studless</td>"), std::string::npos);
+}
+
+// The stability along the transfer (issue 14): a barge whose mass properties come from ship
+// `a` of a stability case with a transfer — in the BEM case (`loading:`, the database built by
+// `abreast simulate` from it) and in the scenario (following the transfer) — so RUN.nc has the
+// stability_* table; the report's "Stability along the transfer" section has its table (a row
+// per transfer time and ship: 6 times x 2 ships) and the GZ figure, rendered.
+TEST(CliReport, StabilityAlongTheTransferTableAndGzFigureRenderInHeadlessChromium) {
+  if (chromium().empty()) GTEST_SKIP() << "chromium is not installed (apt-get install chromium; scripts/setup.sh installs it)";
+  ScratchDir d("report_stability");
+  std::ofstream(d.path / "stab.yaml") << R"(environment: {rho: 1000.0, g: 9.81}
+ships:
+  - name: a
+    hull: {box: {length: 2.47, beam: 0.6, depth: 0.3}}
+    lightship: {mass: 148.2, center_of_gravity: [0.0, 0.0, 0.1], radii_of_gyration: [0.2, 0.7, 0.7]}
+    tanks:
+      - {name: T1, box: {min: [-0.3, 0.05, 0.02], max: [0.3, 0.25, 0.12]}, density: 1000.0, fill: 0.0}
+  - name: b
+    hull: {box: {length: 2.47, beam: 0.6, depth: 0.3}}
+    lightship: {mass: 140.2, center_of_gravity: [0.0, 0.0, 0.1], radii_of_gyration: [0.2, 0.7, 0.7]}
+    tanks:
+      - {name: D1, box: {min: [-0.3, -0.1, 0.02], max: [0.3, 0.1, 0.12]}, density: 1000.0, fill: 0.9}
+gz: {heel_deg: {start: 0, stop: 60, step: 5}, free_trim: true}
+transfer: {from: b, to: a, rate_m3_per_h: 1.44, density: 1000.0, duration_h: 0.005, step_h: 0.001,
+           from_tanks: [D1], to_tanks: [T1]}
+)";
+  std::ofstream(d.path / "bem.yaml") << R"(environment: {rho: 1000.0, g: 9.81, depth: inf}
+bodies:
+  - name: barge
+    mesh: {box: {length: 2.47, beam: 0.6, draft: 0.1, panel_size: 0.2}}
+    loading: {file: stab.yaml, ship: a}
+frequencies: {start: 2.0, stop: 8.0, step: 2.0, include: [inf]}
+headings_deg: [0]
+)";
+  std::ofstream(d.path / "run.yaml") << R"(simulation: {duration: 1.0, time_step: 0.01, output_step: 0.1}
+hydrodynamics: {case: bem.yaml, database: bem.nc, radiation: none}
+bodies:
+  - {name: barge, hydrodynamic_body: barge, loading: {file: stab.yaml, ship: a, follow_transfer: true}}
+)";
+  const auto s = run_abreast("simulate run.yaml -o run.nc --quiet", d.path);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  const auto r = run_abreast("report run.nc -o run.html", d.path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string page = slurp(d.path / "run.html");
+  check_self_contained(page);
+  const std::string dom = dump_dom(d.path / "run.html", d.path);
+  check_rendered(dom, 2);  // displacements or motions, the body mass, the GZ figure
+  const std::size_t section = dom.find("<h2 id=\"transfer\">Stability along the transfer</h2>");
+  ASSERT_NE(section, std::string::npos);
+  const std::size_t table = dom.find("<table id=\"stability-table\"", section);
+  ASSERT_NE(table, std::string::npos) << "the stability table";
+  const std::string rows = dom.substr(table, dom.find("</table>", table) - table);
+  std::size_t n = 0;
+  for (std::size_t p = rows.find("<tr>"); p != std::string::npos; p = rows.find("<tr>", p + 1)) ++n;
+  EXPECT_EQ(n, 1u + 6u * 2u) << "a header and a row per transfer time (0 ... 0.005 h by 0.001 h) and ship";
+  EXPECT_NE(rows.find("<td>yes</td>"), std::string::npos) << "the run's part of the transfer is marked";
+  EXPECT_NE(dom.find("alt=\"GZ along the transfer: curves at several transfer times, per ship\"", section), std::string::npos);
 }
 
 TEST(CliReport, NotASimulationFileIsOneLineAndExit2) {
