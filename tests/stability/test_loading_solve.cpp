@@ -41,6 +41,7 @@ using abreast::test::run_abreast;
 using abreast::test::ScratchDir;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
+using ::testing::Not;
 
 constexpr double kRho = 1025.0, kG = 9.81, kL = 40.0, kB = 10.0;
 constexpr double kLightship = 4.0e5, kTankMass = 470.0 * 16 * 6 * 4 * 0.5;  // 16 × 6 × 4 m tank, half full
@@ -143,6 +144,26 @@ TEST(LoadingSolve, StabilityHullClippedAtTheEquilibriumAndAlongTheTransfer) {
   const auto r = run_abreast("solve case.yaml -o out.nc", d.path);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, HasSubstr("its mesh's draft 1.5 m differs from the draft"));
+}
+
+// A generated hull form (`mesh: {ship: ...}`, the reference job's BEM cases) is an own mesh
+// too: upright with its keel at its lowest point, z = -draft, so z_G = KG - draft (it was taken
+// as draft 0 before, putting G at KG above the waterline). KG of the condition by hand: the
+// lightship at 3 m, the half-full upright tank's liquid at 0.5 + 2/2 = 1.5 m; exact.
+TEST(LoadingSolve, GeneratedShipHullMeshIsAnOwnMeshWithItsDraft) {
+  ScratchDir d("loading_solve_ship_mesh");
+  write(d, "stability.yaml", kStability);
+  write(d, "case.yaml", body_case("    mesh: {ship: {length: 40.0, beam: 10.0, depth: 6.0, draft: 1.2, block_coefficient: 0.9,"
+                                  " stations: 8, girth: 6}}\n    loading: {file: stability.yaml, ship: barge}\n"));
+  const auto r = run_abreast("solve case.yaml -o out.nc", d.path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, Not(HasSubstr("its mesh's draft")));  // 1.2 m, the condition's 1.196 m: within 1 %
+  abreast::io::NetcdfReader nc(d.path / "out.nc");
+  const auto cog = nc.doubles("body_center_of_gravity");
+  ASSERT_EQ(cog.size(), 3u);
+  const double kg = (kLightship * 3.0 + kTankMass * 1.5) / (kLightship + kTankMass);
+  EXPECT_NEAR(cog[2], kg - 1.2, 1e-9);
+  EXPECT_THAT(nc.text_attribute("barge__loading"), HasSubstr("the mesh is the body's own (draft 1.2 m, upright)"));
 }
 
 TEST(LoadingSolve, BadLoadingKeysAreOneLocatedLine) {
