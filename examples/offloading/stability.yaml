@@ -1,8 +1,10 @@
 # The reference job's loading condition and cargo transfer (issue 14; docs/offloading.md):
 #   abreast stability examples/offloading/stability.yaml [--json] [-o STAB.nc]
 # Ship frames: origin on the keel at midship, x forward, z up. Hulls: the forms of bem*.yaml.
-# Masses are assumptions chosen so that each ship displaces the BEM database's mass at t = 0
-# (FLNG 4.113e8 kg at 15 m, LNG carrier 1.223e8 kg at 11.5 m); tanks are boxes.
+# Masses are assumptions chosen so that each ship floats near the BEM meshes' drafts at t = 0
+# (FLNG 4.1132e8 kg at 14.90 m, LNG carrier 1.22308e8 kg at 11.48 m); tanks are boxes. The
+# bodies of bem*.yaml and offloading.yaml take mass, COG and inertia from here (`loading:`),
+# and a run of offloading.yaml gets this case's stability along the transfer in its file.
 environment: {rho: 1025.0, g: 9.81}
 ships:
   - name: flng
