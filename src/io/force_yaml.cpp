@@ -41,7 +41,16 @@ void parse_force(const YamlReader& y, mbd::Model& model, const YAML::Node& node,
     std::vector<std::string> keys = {"name", "type"};
     keys.insert(keys.end(), t.keys.begin(), t.keys.end());
     y.check_keys(node, ctx, keys);
-    t.parse(ForceYaml{y, model, node, ctx, type, i});
+    const ForceYaml f{y, model, node, ctx, type, i};
+    // Names identify an element in the outputs, the summary and checkpoints: one per element.
+    const std::string name = f.name();
+    bool taken = false;
+    for (const auto& fe : model.forces) taken = taken || fe.name == name;
+    for (const auto& e : model.elements) taken = taken || e->name() == name;
+    if (taken)
+      throw InputError(y.where(node["name"].IsDefined() ? node["name"] : node), "force name '" + name + "' in " + ctx + " is taken",
+                       "unique force names");
+    t.parse(f);
     return;
   }
   std::string names;

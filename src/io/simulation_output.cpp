@@ -1,6 +1,7 @@
 // See simulation_output.hpp.
 #include "io/simulation_output.hpp"
 
+#include <array>
 #include <algorithm>
 #include <cmath>
 #include <string_view>
@@ -62,6 +63,12 @@ SimulationRecord::SimulationRecord(const mbd::Model& model) {
         element_line.push_back(l);
       }
   }
+}
+
+std::array<double, 6> SimulationRecord::body_motion(const mbd::BodyState& s, std::size_t b) const {
+  const mbd::Vec3 d = s.position - c0_[b];
+  const mbd::Vec3 a = roll_pitch_yaw(s.orientation.toRotationMatrix() * R0_[b].transpose());
+  return {d.x(), d.y(), d.z(), a.x(), a.y(), a.z()};
 }
 
 void SimulationRecord::append(const mbd::Simulator& sim) {
@@ -128,10 +135,8 @@ void SimulationRecord::append(const mbd::Simulator& sim) {
   if (!floating) return;
   const std::size_t nb = bodies.size();
   for (std::size_t b = 0; b < nb; ++b) {
-    const auto& s = sim.state()[b];
-    const mbd::Vec3 d = s.position - c0_[b];
-    const mbd::Vec3 a = roll_pitch_yaw(s.orientation.toRotationMatrix() * R0_[b].transpose());
-    motion.insert(motion.end(), {d.x(), d.y(), d.z(), a.x(), a.y(), a.z()});
+    const std::array<double, 6> m = body_motion(sim.state()[b], b);
+    motion.insert(motion.end(), m.begin(), m.end());
   }
   std::vector<double>* out[5] = {&excitation_force, &radiation_force, &hydrostatic_force, &drift_force, &viscous_force};
   const std::size_t base = out[0]->size();
@@ -210,7 +215,8 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
                         r.element_power_non_conservative.size() == nt * ne;
     const int fe = budget ? nc.define_dimension("force_element", ne) : -1;
     const bool fl = r.floating && r.motion.size() == nt * r.bodies.size() * 6;
-    const int dof = fl ? nc.define_dimension("dof", 6) : -1;
+    const bool rel = !r.relative_body1.empty() && r.relative_motion.size() == nt * 6;
+    const int dof = fl || rel ? nc.define_dimension("dof", 6) : -1;
     const bool gauges = !r.points.empty() && r.wave_elevation.size() == nt * r.points.size();
     const int pt = gauges ? nc.define_dimension("point", r.points.size()) : -1;
     const timedomain::FloatingReport* rep = r.floating_report.get();
@@ -227,8 +233,7 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
                       r.node_position.size() == nt * nn * 3 && r.element_tension.size() == nt * nel &&
                       r.line_length.size() == nl && r.line_mbl.size() == nl && r.line_elements.size() == nl &&
                       r.node_arc_length.size() == nn;
-    const bool rel = fl && !r.relative_body1.empty() && r.relative_motion.size() == nt * 6;
-    const bool gapw = rel && !r.gaps.empty() && r.gap_width.size() == nt * r.gaps.size();
+    const bool gapw = !r.gaps.empty() && r.gap_width.size() == nt * r.gaps.size();
     const int gp = gapw ? nc.define_dimension("gap", r.gaps.size()) : -1;
     const int ln = moor ? nc.define_dimension("line", nl) : -1;
     const int nd = moor ? nc.define_dimension("node", nn) : -1;
@@ -272,8 +277,8 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
                                 "radiation memory force -mu(t) (the A_inf part is in the mass), global",
                                 "hydrostatic restoring -C dx plus the buoyancy at rest, global",
                                 "mean and slow drift (Newman), global", "viscous damping, global"};
+    if (fl || rel) v_dof = nc.define_string("dof", {dof});
     if (fl) {
-      v_dof = nc.define_string("dof", {dof});
       v_mot = var("motion", {t, b, dof}, "m or rad",
                   "COG displacement from t = 0 (global) and roll, pitch, yaw of R R0^T (R = Rz Ry Rx)");
       for (int c = 0; c < 5; ++c) v_comp[c] = var(comp_names[c], {t, b, dof}, "N or N m", comp_what[c]);
@@ -415,8 +420,8 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       nc.put(v_pc, r.power_conservative);
       nc.put(v_pn, r.power_non_conservative);
     }
+    if (fl || rel) nc.put(v_dof, std::vector<std::string>{"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"});
     if (fl) {
-      nc.put(v_dof, std::vector<std::string>{"Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw"});
       nc.put(v_mot, r.motion);
       const std::vector<double>* comp[5] = {&r.excitation_force, &r.radiation_force, &r.hydrostatic_force, &r.drift_force,
                                             &r.viscous_force};

@@ -24,6 +24,7 @@
 // io/scenario_mooring.hpp), NaN without it; positions and touchdown come from its shape.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -103,6 +104,9 @@ struct SimulationRecord {
   explicit SimulationRecord(const mbd::Model& model);
   /// Appends the simulator's current state.
   void append(const mbd::Simulator& sim);
+  /// Body b's `motion` at state s: COG displacement from t = 0 (global) and roll, pitch, yaw of
+  /// R R0ᵀ (R = Rz Ry Rx), as the `motion` variable (which only floating scenarios record).
+  std::array<double, 6> body_motion(const mbd::BodyState& s, std::size_t b) const;
 
  private:
   std::vector<mbd::Vec3> c0_;

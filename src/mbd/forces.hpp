@@ -157,14 +157,16 @@ class AppliedForce : public Force {
   AppliedForce(std::string name, Anchor a, std::vector<double> times, std::vector<Vec3> forces,
                std::vector<Vec3> moments);
   std::unique_ptr<Force> clone() const override { return std::make_unique<AppliedForce>(*this); }
-  std::string type() const override { return times_.size() == 1 ? "constant" : "tabulated"; }
+  std::string type() const override { return constant_ ? "constant" : "tabulated"; }
+  /// The force F (N) and moment M (N·m), global, at time t (s): the table interpolated
+  /// linearly, held at its ends.
+  void load(double t, Vec3& F, Vec3& M) const;
   void validate(int n_bodies) const override;
   void setup(const ForceState& s0, double h) override;
   void add_forces(const ForceState& s, GeneralizedForce& f) override;
   double non_conservative_power(const ForceState& s) const override;
 
  private:
-  void load(double t, Vec3& F, Vec3& M) const;
   Anchor a_;
   bool constant_;
   std::vector<double> times_;

@@ -46,8 +46,20 @@ EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& si
   // relaxation's own clock and the system never settle): the model's masses are those at t = 0.
   calm.mass_schedules.clear();
   calm.elements.clear();
-  for (const auto& e : model.elements)
-    if (!wave_driven(e->type())) calm.elements.push_back(e);
+  std::vector<std::size_t> calm_index(model.elements.size(), model.elements.size());  // model element → calm element
+  for (std::size_t e = 0; e < model.elements.size(); ++e)
+    if (!wave_driven(model.elements[e]->type())) {
+      calm_index[e] = calm.elements.size();
+      calm.elements.push_back(model.elements[e]);
+    }
+  // A load given as a time table is held at its t = 0 value: the statics are those of the
+  // run's start, not of the relaxation's own clock (which runs on to max_time).
+  for (mbd::ForceElement& fe : calm.forces)
+    if (fe.type == mbd::ForceType::tabulated) {
+      const auto table = mbd::make_force(fe);
+      dynamic_cast<const mbd::AppliedForce&>(*table).load(0.0, fe.force, fe.moment);
+      fe.type = mbd::ForceType::constant;
+    }
   std::vector<int> bodies(static_cast<std::size_t>(nb));
   std::vector<double> rg(static_cast<std::size_t>(nb));
   Eigen::MatrixXd D = Eigen::MatrixXd::Zero(6 * nb, 6 * nb);
@@ -124,19 +136,22 @@ EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& si
   d.row_lambda = rest.row_lambda;
   d.row_kin = rest.row_kin;
   d.step_poses = rest.step_poses;
-  for (std::size_t e = 0; e < d.elements.size(); ++e) {
-    mbd::Force* target = d.elements[e];
+  // Matched by position, not by name: a simulator's elements are the model's `forces` (the
+  // calm model has the same ones), then its `elements`; element e of the model is element
+  // calm_index[e] of the calm model (the same prototype, so the same state layout).
+  const std::size_t nf = model.forces.size();
+  for (std::size_t i = 0; i < d.elements.size(); ++i) {
+    mbd::Force* target = d.elements[i];
     const std::string type = target->type();
     if (type != "mooring_line" && type != "hawser" && type != "fender" && type != "spring") continue;
-    for (std::size_t k = 0; k < rest.elements.size(); ++k) {
-      const mbd::Force* source = rest.elements[k];
-      if (source->name() != target->name() || source->type() != target->type()) continue;
-      std::vector<double> state;
-      source->save_state(state);
-      std::span<const double> in(state);
-      target->load_state(in);
-      break;
-    }
+    const std::size_t k = i < nf ? i : nf + calm_index[i - nf];
+    const mbd::Force* source = rest.elements[k];
+    if (source->type() != type || source->name() != target->name())
+      throw std::logic_error("relax_to_equilibrium: element " + target->name() + " not matched in the relaxation");
+    std::vector<double> state;
+    source->save_state(state);
+    std::span<const double> in(state);
+    target->load_state(in);
   }
   sim.set_data(d);
   return r;

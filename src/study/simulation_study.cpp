@@ -117,6 +117,8 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   }
   if (sc.arms) set_up_arms(*sc.arms, result.record);
   // Static equilibrium in calm water before the run (study/equilibrium.hpp).
+  // (Its warnings are kept apart: a resumed run does not relax again, its checkpoint carries them.)
+  std::vector<std::string> equilibrium_warnings;
   if (sc.equilibrium && options.resume_from.empty()) {
     EquilibriumReport eq;
     try {
@@ -132,11 +134,11 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
     m.equilibrium_pretension_iterations = eq.pretension_iterations;
     m.equilibrium_pretension_error = eq.pretension_error;
     if (!eq.pretension_converged)
-      s.warnings.push_back(fmt::format("the hawsers' pretension at rest is {:.3g} off their set value after {} re-settles "
+      equilibrium_warnings.push_back(fmt::format("the hawsers' pretension at rest is {:.3g} off their set value after {} re-settles "
                                        "(pretension_tolerance {:.3g})",
                                        eq.pretension_error, eq.pretension_iterations, sc.equilibrium->pretension_tolerance));
     if (!eq.converged)
-      s.warnings.push_back(fmt::format("the equilibrium had not settled after max_time = {} s in all (body speed {:.3g} m/s, "
+      equilibrium_warnings.push_back(fmt::format("the equilibrium had not settled after max_time = {} s in all (body speed {:.3g} m/s, "
                                        "tolerance {} m/s): the run starts from a state not at rest",
                                        sc.equilibrium->max_time, eq.speed, sc.equilibrium->tolerance));
     // The record at t = 0 takes the relaxed lines' outputs.
@@ -161,13 +163,12 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
     if (sc.relative_motion) {
       const io::RelativeMotion& rm = *sc.relative_motion;
       io::SimulationRecord& r = result.record;
-      const std::size_t nb = r.bodies.size(), k = r.time.size() - 1;
-      if (r.motion.size() == (k + 1) * nb * 6)
-        for (int d = 0; d < 6; ++d)
-          r.relative_motion.push_back(r.motion[(k * nb + static_cast<std::size_t>(rm.body2)) * 6 + d] -
-                                      r.motion[(k * nb + static_cast<std::size_t>(rm.body1)) * 6 + d]);
       const mbd::BodyState& s1 = sim->state()[static_cast<std::size_t>(rm.body1)];
       const mbd::BodyState& s2 = sim->state()[static_cast<std::size_t>(rm.body2)];
+      // (From the states, as `motion` is: also for bodies without water.)
+      const auto m1 = r.body_motion(s1, static_cast<std::size_t>(rm.body1));
+      const auto m2 = r.body_motion(s2, static_cast<std::size_t>(rm.body2));
+      for (int d = 0; d < 6; ++d) r.relative_motion.push_back(m2[static_cast<std::size_t>(d)] - m1[static_cast<std::size_t>(d)]);
       const mbd::Mat3 R1 = s1.orientation.toRotationMatrix(), R2 = s2.orientation.toRotationMatrix();
       for (const auto& g : rm.gaps)
         r.gap_width.push_back((R1 * g.direction).dot((s2.position + R2 * g.point2) - (s1.position + R1 * g.point1)));
@@ -177,7 +178,8 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   const long every = std::max(1L, std::lround(sc.output_step / sc.options.time_step));
   m.n_steps_requested = n_steps;
   io::SimulationRecord& record = result.record;
-  const std::size_t setup_warnings = s.warnings.size();
+  const std::size_t setup_warnings = s.warnings.size();  // recomputed by a resumed run; what follows is checkpointed
+  s.warnings.insert(s.warnings.end(), equilibrium_warnings.begin(), equilibrium_warnings.end());
   double step_time_sum = 0;
 
   // Checkpoints: the simulator's data, the record so far and the statistics below.
@@ -209,6 +211,14 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
                     {"nan_time", m.nan_time},
                     {"step_time_sum", step_time_sum},
                     {"step_time_max", m.step_time_max}};
+    if (m.equilibrium)
+      c.statistics.insert(c.statistics.end(), {{"equilibrium_steps", static_cast<double>(m.equilibrium_steps)},
+                                               {"equilibrium_time", m.equilibrium_time},
+                                               {"equilibrium_speed", m.equilibrium_speed},
+                                               {"equilibrium_acceleration", m.equilibrium_acceleration},
+                                               {"equilibrium_pretension_iterations",
+                                                static_cast<double>(m.equilibrium_pretension_iterations)},
+                                               {"equilibrium_pretension_error", m.equilibrium_pretension_error}});
     c.warnings.assign(s.warnings.begin() + static_cast<std::ptrdiff_t>(setup_warnings), s.warnings.end());
     io::write_checkpoint(options.checkpoint_path, c, record);
   };
@@ -246,6 +256,16 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
     m.nan_time = statistic("nan_time");
     step_time_sum = statistic("step_time_sum");
     m.step_time_max = statistic("step_time_max");
+    // The equilibrium the checkpointed run started from (its warnings are among c.warnings).
+    if (sc.equilibrium) {
+      m.equilibrium = true;
+      m.equilibrium_steps = std::lround(statistic("equilibrium_steps"));
+      m.equilibrium_time = statistic("equilibrium_time");
+      m.equilibrium_speed = statistic("equilibrium_speed");
+      m.equilibrium_acceleration = statistic("equilibrium_acceleration");
+      m.equilibrium_pretension_iterations = static_cast<int>(std::lround(statistic("equilibrium_pretension_iterations")));
+      m.equilibrium_pretension_error = statistic("equilibrium_pretension_error");
+    }
     m.energy_final = sim->kinetic_energy() + sim->potential_energy();
     m.n_steps = c.steps;
     m.duration = sim->time();

@@ -122,6 +122,24 @@ forces:
   EXPECT_GE(types.size(), 5u);
 }
 
+// Two force elements of one name would be one column in the outputs and one entry of a
+// checkpoint's element list: refused at the second, naming it.
+TEST(ForceRegistry, DuplicateForceNameIsRefusedAtItsLine) {
+  const std::string text = R"(simulation: {duration: 0.1, time_step: 0.001}
+bodies:
+  - {name: b, mass: 1.0, inertia: [1, 1, 1], position: [0, 0, 0]}
+forces:
+  - {type: spring, name: s, body1: ground, point1: [0, 0, 1], body2: b, point2: [0, 0, 0], stiffness: 1}
+  - {type: spring, name: s, body1: ground, point1: [0, 0, 2], body2: b, point2: [0, 0, 0], stiffness: 1}
+)";
+  try {
+    abreast::io::parse_scenario(text, "s.yaml");
+    FAIL() << "no error";
+  } catch (const abreast::InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "s.yaml:6: force name 's' in forces[1] is taken (expected unique force names)");
+  }
+}
+
 // --- energy and power ------------------------------------------------------------------
 
 namespace {

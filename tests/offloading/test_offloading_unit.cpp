@@ -17,7 +17,11 @@
 #include "io/frequency_case.hpp"
 #include "io/scenario_yaml.hpp"
 #include "mbd/curve.hpp"
+#include "io/netcdf_file.hpp"
+#include "io/simulation_output.hpp"
 #include "mbd/simulator.hpp"
+#include "study/simulation_study.hpp"
+#include "cli/run_command.hpp"
 
 namespace {
 
@@ -142,6 +146,58 @@ TEST(RelativeMotion, KeysAreChecked) {
   // point1 global (0, 5, 0) in a's axes about its COG (0, 0, 0); point2 as given.
   EXPECT_EQ(s.relative_motion->gaps[0].point1, abreast::mbd::Vec3(0, 5, 0));
   EXPECT_EQ(s.relative_motion->gaps[0].point2, abreast::mbd::Vec3(1, -5, 0));
+}
+
+// Two bodies without water (no floating bodies, so no `motion` variable): the fender pushes
+// them apart from 2 m deflection, and relative_motion and gap_width are still recorded and
+// written. The gap station's width grows by exactly the relative sway (no rotation: the
+// fender acts along y through both COGs' line, inertia isotropic), the two taken from the
+// same states; both equal at t = 0 to their rest values (0 and 2 m).
+TEST(RelativeMotion, RigidBodiesWithoutWaterAreRecordedAndWritten) {
+  std::string text = std::string(kTwoShips);
+  text.replace(text.find("point2: [0, 9, 0]"), 17, "point2: [0, 10, 0]");
+  text.replace(text.find("duration: 0.0"), 13, "duration: 1.0");
+  text += "relative_motion: {bodies: [a, b], gaps: [{name: g, point1: [0, 10, 0], point2: [0, 12, 0], direction: [0, 1, 0]}]}\n";
+  const abreast::io::Scenario sc = abreast::io::parse_scenario(text, "s.yaml");
+  const abreast::study::SimulationResult res = abreast::study::run_simulation(sc);
+  const abreast::io::SimulationRecord& r = res.record;
+  const std::size_t nt = r.time.size();
+  ASSERT_EQ(nt, 101u);
+  ASSERT_EQ(r.relative_motion.size(), 6 * nt);
+  ASSERT_EQ(r.gap_width.size(), nt);
+  EXPECT_EQ(r.relative_motion[1], 0.0);
+  EXPECT_NEAR(r.gap_width[0], 2.0, 1e-12);
+  for (std::size_t k = 0; k < nt; ++k) EXPECT_NEAR(r.gap_width[k] - 2.0, r.relative_motion[6 * k + 1], 1e-9) << k;
+  EXPECT_GT(r.relative_motion[6 * (nt - 1) + 1], 0.1);  // pushed apart (about 0.3 m in 1 s)
+  const abreast::test::ScratchDir dir("relative_rigid");
+  abreast::io::write_simulation(dir.path / "out.nc", r, {});
+  abreast::io::NetcdfReader nc(dir.path / "out.nc");
+  ASSERT_TRUE(nc.has_variable("relative_motion"));
+  ASSERT_TRUE(nc.has_variable("gap_width"));
+  EXPECT_FALSE(nc.has_variable("motion"));
+  EXPECT_EQ(nc.doubles("gap_width"), r.gap_width);
+}
+
+// The static equilibrium before a run is that of the run's start: a load given as a time
+// table acts with its t = 0 value (100 N), not with where the relaxation's own clock (up to
+// max_time = 200 s) would take the table (1000 N from t = 1 s). A body on a 1000 N/m spring,
+// no gravity: rest at z = 0.1 m (1.0 m if the table ran on), to the relaxation's tolerance
+// (speed below 1e-8 m/s for 5 s with τ = 1 s damping: |z − 0.1| ≲ τ·1e-8, asserted 1e-6).
+TEST(Equilibrium, TabulatedLoadIsHeldAtItsStartValue) {
+  const std::string text = R"(simulation: {duration: 0.0, time_step: 0.01, gravity: [0, 0, 0],
+             equilibrium: {tolerance: 1.0e-8, hold_time: 5.0, max_time: 200.0, damping_time: 1.0}}
+bodies:
+  - {name: a, mass: 1.0, inertia: [1, 1, 1], position: [0, 0, 0]}
+forces:
+  - {type: spring, name: k, body1: ground, point1: [0, 0, -10], body2: a, point2: [0, 0, 0], stiffness: 1000.0}
+  - {type: tabulated, name: push, body: a, point: [0, 0, 0], time: [0.0, 1.0], force: [[0, 0, 100.0], [0, 0, 1000.0]]}
+)";
+  const abreast::io::Scenario sc = abreast::io::parse_scenario(text, "s.yaml");
+  const abreast::study::SimulationResult res = abreast::study::run_simulation(sc);
+  ASSERT_TRUE(res.summary.simulation.equilibrium);
+  for (const auto& w : res.summary.warnings) ADD_FAILURE() << w;
+  ASSERT_EQ(res.record.position.size(), 3u);
+  EXPECT_NEAR(res.record.position[2], 0.1, 1e-6);
 }
 
 }  // namespace

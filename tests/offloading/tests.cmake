@@ -3,5 +3,5 @@
 # hull, the relative_motion keys; and the coarse offloading case's calm statics (the moored,
 # connected system relaxed to rest: line tensions against the elastic catenary, the carrier's
 # hawser pull against its fender reactions).
-abreast_test(test_offloading unit ${CMAKE_CURRENT_LIST_DIR}/test_offloading_unit.cpp DEPS abreast_mbd abreast_io)
+abreast_test(test_offloading unit ${CMAKE_CURRENT_LIST_DIR}/test_offloading_unit.cpp DEPS abreast_study abreast_mbd abreast_io)
 abreast_test(test_offloading_statics validation ${CMAKE_CURRENT_LIST_DIR}/test_offloading_statics.cpp DEPS abreast_study abreast_io)

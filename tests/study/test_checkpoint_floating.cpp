@@ -113,6 +113,52 @@ TEST_P(FloatingCheckpoint, BargeInIrregularWavesResumedEqualsUnbroken) {
 
 INSTANTIATE_TEST_SUITE_P(Radiation, FloatingCheckpoint, ::testing::Values("convolution", "state_space"));
 
+// A run that started from a static equilibrium and is resumed does not relax again: its
+// summary still says how the equilibrium ended (the equilibrium_* keys) and keeps its
+// warning — here a relaxation cut short by max_time (0.1 s, shorter than its hold_time), so
+// it warns that the run starts from a state not at rest.
+TEST(FloatingCheckpointEquilibrium, ResumedRunKeepsTheEquilibriumReportAndWarning) {
+  ASSERT_TRUE(std::filesystem::exists(database())) << "fixture TimeDomain.SolveDatabases not run";
+  ScratchDir dir("ckpt_floating_equilibrium");
+  std::string text = barge_scenario("convolution", database());
+  const std::string head = "simulation: {duration: 10.0, time_step: 0.02, output_step: 0.02}";
+  ASSERT_EQ(text.rfind(head, 0), 0u);
+  text.replace(0, head.size(),
+               "simulation: {duration: 2.0, time_step: 0.02, output_step: 0.02,\n"
+               "             equilibrium: {tolerance: 1.0e-12, hold_time: 1.0, max_time: 0.1, damping_time: 1.0}}");
+  const io::Scenario sc = io::parse_scenario(text, "barge.yaml");
+  const study::SimulationResult straight = study::run_simulation(sc);
+  const auto has_warning = [](const study::SimulationResult& res) {
+    for (const auto& w : res.summary.warnings)
+      if (w.find("the equilibrium had not settled") != std::string::npos) return true;
+    return false;
+  };
+  ASSERT_TRUE(straight.summary.simulation.equilibrium);
+  ASSERT_TRUE(has_warning(straight));
+  EXPECT_EQ(straight.summary.simulation.equilibrium_steps, 5);
+
+  study::SimulationOptions o;
+  o.checkpoint_path = (dir.path / "barge_eq.ckpt.nc").string();
+  o.checkpoint_every = 1.0;  // step 50
+  ASSERT_TRUE(abreast::test::run_until_killed(sc, o, 70));
+  study::SimulationOptions r;
+  r.resume_from = o.checkpoint_path;
+  const study::SimulationResult resumed = study::run_simulation(sc, r);
+  expect_records_identical(straight.record, resumed.record, 101);
+  const auto& a = straight.summary.simulation;
+  const auto& b = resumed.summary.simulation;
+  EXPECT_TRUE(b.equilibrium);
+  EXPECT_EQ(b.equilibrium_steps, a.equilibrium_steps);
+  EXPECT_EQ(b.equilibrium_time, a.equilibrium_time);
+  EXPECT_EQ(b.equilibrium_speed, a.equilibrium_speed);
+  EXPECT_EQ(b.equilibrium_acceleration, a.equilibrium_acceleration);
+  EXPECT_EQ(b.equilibrium_pretension_iterations, a.equilibrium_pretension_iterations);
+  EXPECT_TRUE(has_warning(resumed));
+  std::size_t n = 0;
+  for (const auto& w : resumed.summary.warnings) n += w.find("the equilibrium had not settled") != std::string::npos;
+  EXPECT_EQ(n, 1u);  // once, not repeated by the resume
+}
+
 // The simulator's data copied in memory (set_data clones the elements, their state with
 // them) and through the flat form (save_data / load_data into a fresh simulator): 100 more
 // steps equal those of the run never interrupted.
