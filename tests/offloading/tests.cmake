@@ -5,4 +5,5 @@
 # hawser pull against its fender reactions).
 abreast_test(test_offloading unit ${CMAKE_CURRENT_LIST_DIR}/test_offloading_unit.cpp DEPS abreast_mbd abreast_io)
 abreast_test(test_offloading_statics validation ${CMAKE_CURRENT_LIST_DIR}/test_offloading_statics.cpp DEPS abreast_study abreast_io)
+# Beam seas ("Done when" 4): the arm-to-arm hinge loads against the relative yaw and the arm statics.
 abreast_test(test_offloading_beam_seas validation ${CMAKE_CURRENT_LIST_DIR}/test_offloading_beam_seas.cpp DEPS abreast_study abreast_io)
