@@ -20,6 +20,7 @@ if(ABREAST_FUZZ)
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_floating.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_mooring.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_fatigue.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_rated.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_arms.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/scenario_relative.cpp
     ${CMAKE_CURRENT_SOURCE_DIR}/src/io/loading_yaml.cpp

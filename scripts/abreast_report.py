@@ -331,6 +331,27 @@ def section_fatigue(r):
                                               "cycles", "damage", "damage per hour", "life (years, this sea state)"], rows)
 
 
+def section_rated(r):
+    out = "<h2 id='rated'>Rated loads</h2>\n"
+    if not r.has("rated_item", "rated_utilisation"):
+        return out + skipped("No rated items in this file (lines or hawsers with an mbl, fenders).")
+    names = strings(r.v["rated_name"])
+    q = strings(r.v["rated_quantity"])
+    kind = strings(r.v["rated_kind"])
+    basis = strings(r.v["rated_basis"])
+    cols = {n: r.array(n) for n in ("rated_load", "rated_allowed", "rated_max", "rated_mpm", "rated_design",
+                                    "rated_utilisation", "rated_safety_factor", "rated_pass")}
+    rows = []
+    for i, name in enumerate(names):
+        rows.append([name, q[i], kind[i], num(cols["rated_load"][i] / 1e3), num(cols["rated_allowed"][i] / 1e3),
+                     num(cols["rated_max"][i] / 1e3), num(cols["rated_mpm"][i] / 1e3), num(cols["rated_design"][i] / 1e3),
+                     num(cols["rated_utilisation"][i], 3), num(cols["rated_safety_factor"][i], 3),
+                     "pass" if cols["rated_pass"][i] == 1 else "EXCEEDED", basis[i]])
+    return out + table_html("rated-table", ["item", "quantity", "kind", "rated (kN)", "allowed (kN)", "max (kN)",
+                                            "MPM (kN)", "design (kN)", "utilisation", "safety factor", "check",
+                                            "allowed load"], rows)
+
+
 def section_transfer(r):
     out = "<h2 id='transfer'>Stability along the transfer</h2>\n"
     have_mass = r.has("body_mass")
@@ -398,9 +419,10 @@ def report(path):
     answers = answer_rows(r)
     body = [f"<h1>abreast run report: {html.escape(os.path.basename(path))}</h1>\n",
             '<nav>' + " · ".join(f'<a href="#{s}">{s}</a>' for s in
-                                 ("run", "motions", "joints", "arms", "lines", "elements", "statistics", "fatigue", "transfer")) + "</nav>\n",
+                                 ("run", "motions", "joints", "arms", "lines", "elements", "statistics", "fatigue", "rated", "transfer")) + "</nav>\n",
             section_run(r), section_motions(r), section_joints(r), section_arms(r), section_lines(r),
-            section_elements(r, answers), section_statistics(r, answers), section_fatigue(r), section_transfer(r),
+            section_elements(r, answers), section_statistics(r, answers), section_fatigue(r), section_rated(r),
+            section_transfer(r),
             '<div id="render-check"></div>\n']
     return ("<!DOCTYPE html>\n<html lang='en'><head><meta charset='utf-8'>"
             f"<title>abreast report: {html.escape(os.path.basename(path))}</title><style>{STYLE}</style></head>\n<body>\n"

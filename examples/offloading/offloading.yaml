@@ -57,15 +57,20 @@ loading_arms:
     outboard_deg: {alarm: [20, 150], disconnect: [10, 165]}
 forces:
   # Hawsers (tension only; wire with a synthetic tail, MBL 1.37 MN assumed): elongation (m) -> N.
-  # pretension sets each one's rest length at the initial geometry.
+  # pretension sets each one's rest length at the initial geometry; mbl: the rated-load check
+  # (WLL 0.55 MBL, OCIMF MEG4 steel wire) and the fatigue (six-strand wire T-N curve).
   - {type: hawser, name: breast_fwd, body1: flng, point1: [135.0, 30.0, 21.0], body2: lngc, point2: [125.0, 39.5, 14.7],
-     curve: [[0.0, 0.0], [0.2, 1.0e5], [0.4, 2.5e5], [0.6, 4.5e5], [0.8, 7.0e5], [1.0, 1.0e6]], pretension: 1.0e5}
+     curve: [[0.0, 0.0], [0.2, 1.0e5], [0.4, 2.5e5], [0.6, 4.5e5], [0.8, 7.0e5], [1.0, 1.0e6]], pretension: 1.0e5,
+     mbl: 1.37e6, fatigue: {tn_curve: wire_six_strand}}
   - {type: hawser, name: spring_fwd, body1: flng, point1: [40.0, 30.0, 21.0], body2: lngc, point2: [90.0, 39.5, 14.7],
-     curve: [[0.0, 0.0], [0.6, 1.0e5], [1.2, 2.5e5], [1.8, 4.5e5], [2.4, 7.0e5], [3.0, 1.0e6]], pretension: 1.0e5}
+     curve: [[0.0, 0.0], [0.6, 1.0e5], [1.2, 2.5e5], [1.8, 4.5e5], [2.4, 7.0e5], [3.0, 1.0e6]], pretension: 1.0e5,
+     mbl: 1.37e6, fatigue: {tn_curve: wire_six_strand}}
   - {type: hawser, name: spring_aft, body1: flng, point1: [-40.0, 30.0, 21.0], body2: lngc, point2: [-90.0, 39.5, 14.7],
-     curve: [[0.0, 0.0], [0.6, 1.0e5], [1.2, 2.5e5], [1.8, 4.5e5], [2.4, 7.0e5], [3.0, 1.0e6]], pretension: 1.0e5}
+     curve: [[0.0, 0.0], [0.6, 1.0e5], [1.2, 2.5e5], [1.8, 4.5e5], [2.4, 7.0e5], [3.0, 1.0e6]], pretension: 1.0e5,
+     mbl: 1.37e6, fatigue: {tn_curve: wire_six_strand}}
   - {type: hawser, name: breast_aft, body1: flng, point1: [-135.0, 30.0, 21.0], body2: lngc, point2: [-125.0, 39.5, 14.7],
-     curve: [[0.0, 0.0], [0.2, 1.0e5], [0.4, 2.5e5], [0.6, 4.5e5], [0.8, 7.0e5], [1.0, 1.0e6]], pretension: 1.0e5}
+     curve: [[0.0, 0.0], [0.2, 1.0e5], [0.4, 2.5e5], [0.6, 4.5e5], [0.8, 7.0e5], [1.0, 1.0e6]], pretension: 1.0e5,
+     mbl: 1.37e6, fatigue: {tn_curve: wire_six_strand}}
   # Floating pneumatic fenders 4.5 m x 9.0 m (compression only): the plane is the fender's
   # outer face on the FLNG side (y = 33 + 4.5 m, normal +y), the point on the carrier's side at
   # the waterline. Deflection (m) -> reaction (N), rated 6 MN at 60 % (assumed shape).

@@ -17,7 +17,7 @@ const std::vector<ForceTypeInfo>& force_types() {
   static const std::vector<ForceTypeInfo> types = {
       {"spring", two_point_keys({"stiffness", "damping", "rest_length", "compliant"}), parse_spring},
       {"hawser", two_point_keys({"curve", "damping", "rest_length", "pretension", "mbl", "fatigue"}), parse_hawser},  // mbl, fatigue: io/scenario_fatigue.hpp
-      {"fender", two_point_keys({"curve", "damping", "normal", "preload"}), parse_fender},
+      {"fender", two_point_keys({"curve", "damping", "normal", "preload", "rated_reaction"}), parse_fender},  // rated_reaction: io/scenario_rated.hpp
       {"constant", {"body", "point", "point_body", "force", "moment"}, parse_constant},
       {"tabulated", {"body", "point", "point_body", "time", "force", "moment"}, parse_tabulated},
       {"linear", {"bodies", "stiffness", "damping"}, parse_linear},

@@ -79,6 +79,43 @@ void write_run_answers(NetcdfFile& nc, const RunAnswers& a) {
     doubles("fatigue_damage", {d}, "1", "Miner's sum over the analysed window", dmg);
     doubles("fatigue_damage_per_hour", {d}, "h-1", "Miner's sum per hour of the analysed window", dph);
   }
+  if (!a.rated.empty()) {
+    const int d = nc.define_dimension("rated_item", a.rated.size());
+    std::vector<std::string> name, q, it, k, b;
+    std::vector<double> rated, allowed, mx, mpm, design, util, sf;
+    std::vector<int> pass;
+    for (const auto& r : a.rated) {
+      name.push_back(r.name());
+      q.push_back(r.quantity);
+      it.push_back(r.item);
+      k.push_back(r.kind);
+      b.push_back(r.basis);
+      rated.push_back(r.rated);
+      allowed.push_back(r.allowed);
+      mx.push_back(r.max);
+      mpm.push_back(r.mpm);
+      design.push_back(r.design);
+      util.push_back(r.utilisation);
+      sf.push_back(r.safety_factor);
+      pass.push_back(r.pass ? 1 : 0);
+    }
+    strings("rated_item", d, name);
+    strings("rated_quantity", d, q);
+    strings("rated_name", d, it);
+    strings("rated_kind", d, k);
+    strings("rated_basis", d, b);
+    doubles("rated_load", {d}, "N", "rated load: breaking load (lines, hawsers) or rated reaction (fenders)", rated);
+    doubles("rated_allowed", {d}, "N", "load allowed: MBL / safety factor (lines), WLL (hawsers), rated reaction (fenders)",
+            allowed);
+    doubles("rated_max", {d}, "N", "largest load in the analysed window", mx);
+    doubles("rated_mpm", {d}, "N", "most probable maximum over the analysed window", mpm);
+    doubles("rated_design", {d}, "N", "design load: the larger of rated_max and rated_mpm", design);
+    doubles("rated_utilisation", {d}, "1", "rated_design / rated_allowed", util);
+    doubles("rated_safety_factor", {d}, "1", "rated_load / rated_design", sf);
+    const int v_pass = nc.define_int("rated_pass", {d});
+    nc.put_attribute(v_pass, "long_name", std::string("1: rated_utilisation <= 1, 0: exceeded"));
+    nc.put(v_pass, pass);
+  }
 }
 
 std::string run_answers_json(const RunAnswers& a) {
@@ -101,6 +138,16 @@ std::string run_answers_json(const RunAnswers& a) {
          ", \"mbl\": " + json_number(r.mbl) + ", \"M\": " + json_number(r.M) + ", \"K\": " + json_number(r.K) +
          ", \"mean_ratio\": " + json_number(r.mean_ratio) + ", \"cycles\": " + json_number(r.cycles) +
          ", \"damage\": " + json_number(r.damage) + ", \"damage_per_hour\": " + json_number(r.damage_per_hour) + "}";
+  }
+  s += "], \"rated\": [";
+  for (std::size_t i = 0; i < a.rated.size(); ++i) {
+    const RatedRow& r = a.rated[i];
+    s += (i ? ", " : "") + std::string("{\"name\": ") + json_string(r.name()) + ", \"quantity\": " + json_string(r.quantity) +
+         ", \"item\": " + json_string(r.item) + ", \"kind\": " + json_string(r.kind) + ", \"basis\": " + json_string(r.basis) +
+         ", \"rated\": " + json_number(r.rated) + ", \"allowed\": " + json_number(r.allowed) +
+         ", \"max\": " + json_number(r.max) + ", \"mpm\": " + json_number(r.mpm) + ", \"design\": " + json_number(r.design) +
+         ", \"utilisation\": " + json_number(r.utilisation) + ", \"safety_factor\": " + json_number(r.safety_factor) +
+         ", \"pass\": " + (r.pass ? "true" : "false") + "}";
   }
   return s + "]}";
 }

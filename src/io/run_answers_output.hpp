@@ -9,7 +9,10 @@
 //   fatigue_item (fatigue_item: "QUANTITY:ITEM"), fatigue_quantity, fatigue_name,
 //   fatigue_tn_curve (strings), fatigue_mbl (N), fatigue_M, fatigue_K (at the mean load),
 //   fatigue_mean_ratio, fatigue_cycles, fatigue_damage, fatigue_damage_per_hour (1/h);
-//   global attributes answers_start_time, answers_end_time (s: the analysed window).
+//   global attributes answers_start_time, answers_end_time (s: the analysed window);
+//   rated_item (rated_item: "QUANTITY:ITEM"), rated_quantity, rated_name, rated_kind,
+//   rated_basis (strings), rated_load, rated_allowed, rated_max, rated_mpm, rated_design (N),
+//   rated_utilisation, rated_safety_factor (1), rated_pass (int: 1 pass, 0 fail).
 // Depends on: io/netcdf_file, io/json_writer.
 #pragma once
 
@@ -41,11 +44,24 @@ struct FatigueRow {
   std::string name() const { return quantity + ":" + item; }
 };
 
+/// A line, hawser or fender against its rated load (io/scenario_rated.hpp): the design load is
+/// the larger of the analysed window's maximum and its most probable maximum.
+struct RatedRow {
+  std::string quantity, item, kind, basis;
+  double rated = 0.0, allowed = 0.0;  ///< N: MBL or rated reaction; the load allowed
+  double max = 0.0, mpm = 0.0, design = 0.0;  ///< N
+  double utilisation = 0.0;    ///< design / allowed
+  double safety_factor = 0.0;  ///< rated / design
+  bool pass = false;           ///< utilisation <= 1
+  std::string name() const { return quantity + ":" + item; }
+};
+
 struct RunAnswers {
   double start_time = 0.0, end_time = 0.0;  ///< s, the analysed window (after the wave ramp)
   std::vector<AnswerRow> statistics;
   std::vector<FatigueRow> fatigue;
-  bool empty() const { return statistics.empty() && fatigue.empty(); }
+  std::vector<RatedRow> rated;
+  bool empty() const { return statistics.empty() && fatigue.empty() && rated.empty(); }
 };
 
 /// Defines and writes the answers' dimensions and variables into an open file (nothing when empty).
@@ -53,7 +69,9 @@ void write_run_answers(NetcdfFile& nc, const RunAnswers& a);
 
 /// {"start_time", "end_time", "statistics": [{"name", "quantity", "item", "component", "unit",
 /// "mean", "std", "min", "max", "mpm", "up_crossing_rate"}], "fatigue": [{"name", "quantity",
-/// "item", "tn_curve", "mbl", "M", "K", "mean_ratio", "cycles", "damage", "damage_per_hour"}]}
+/// "item", "tn_curve", "mbl", "M", "K", "mean_ratio", "cycles", "damage", "damage_per_hour"}],
+/// "rated": [{"name", "quantity", "item", "kind", "basis", "rated", "allowed", "max", "mpm", "design",
+/// "utilisation", "safety_factor", "pass"}]}
 std::string run_answers_json(const RunAnswers& a);
 
 }  // namespace abreast::io

@@ -339,7 +339,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   s.text = text + overrides_text(overrides);  // the overrides are part of the run's identity
   y.check_keys(y.root(), "the scenario", {"simulation", "bodies", "joints", "forces", "mass_blocks", "environment",
                                           "hydrodynamics", "waves", "output_points", "line_types", "seabed", "current",
-                                          "lines", "line_settle", "loading_arms", "relative_motion"});
+                                          "lines", "line_settle", "loading_arms", "relative_motion", "rated_loads"});
   Parser p{y, s.model};
   p.loading_files = &s.loading_files;
   p.simulation(s);
@@ -361,6 +361,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file, const 
   if (has_lines(y)) s.mooring = parse_mooring(y, line_water(y, floating.get(), s.model), s);
   else refuse_line_keys(y);
   s.fatigue = parse_fatigue(y);  // io/scenario_fatigue.hpp
+  s.rated = parse_rated_loads(y);  // io/scenario_rated.hpp
   parse_relative_motion(y, s);
   try {
     s.model.validate();

@@ -16,6 +16,7 @@
 #include "mbd/model.hpp"
 #include "mbd/simulator.hpp"
 #include "io/scenario_fatigue.hpp"
+#include "io/scenario_rated.hpp"
 #include "mooring/line.hpp"
 #include "timedomain/floating.hpp"
 #include "waves/spectrum.hpp"
@@ -112,6 +113,8 @@ struct Scenario {
   std::shared_ptr<const MooringScenario> mooring;
   /// Fatigue inputs of the lines and hawsers (io/scenario_fatigue.hpp; study/run_answers.hpp).
   std::vector<FatigueSpec> fatigue;
+  /// Rated loads of the lines, hawsers and fenders (io/scenario_rated.hpp; study/run_answers.hpp).
+  std::vector<RatedSpec> rated;
   /// Present when the scenario has `loading_arms`.
   std::shared_ptr<const ArmsScenario> arms;
 };

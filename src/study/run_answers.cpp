@@ -103,13 +103,34 @@ io::RunAnswers run_answers(const std::vector<double>& time, const std::vector<An
   return a;
 }
 
+std::vector<io::RatedRow> rated_loads(const std::vector<io::RatedSpec>& specs, const std::vector<io::AnswerRow>& statistics) {
+  std::vector<io::RatedRow> out;
+  for (const io::RatedSpec& spec : specs)
+    for (const io::AnswerRow& a : statistics) {
+      if (a.quantity != spec.quantity || a.item != spec.item || !a.component.empty()) continue;
+      io::RatedRow r{spec.quantity, spec.item, spec.kind, spec.basis, spec.rated, spec.allowed};
+      r.max = a.values[3];
+      r.mpm = a.values[4];
+      // NaN-safe: a missing MPM (too few crossings) leaves the maximum.
+      r.design = std::isnan(r.mpm) ? r.max : std::max(r.max, r.mpm);
+      r.utilisation = r.design / r.allowed;
+      r.safety_factor = r.rated / r.design;
+      r.pass = r.utilisation <= 1.0;
+      out.push_back(r);
+      break;
+    }
+  return out;
+}
+
 double answers_start_time(const io::Scenario& sc) {
   if (sc.floating && sc.floating->sea) return sc.floating->sea->ramp;
   return 0.0;
 }
 
 io::RunAnswers run_answers(const io::Scenario& sc, const io::SimulationRecord& r) {
-  return run_answers(r.time, answer_series(sc, r), sc.fatigue, answers_start_time(sc));
+  io::RunAnswers a = run_answers(r.time, answer_series(sc, r), sc.fatigue, answers_start_time(sc));
+  a.rated = rated_loads(sc.rated, a.statistics);
+  return a;
 }
 
 std::string answers_table(const io::RunAnswers& a) {
@@ -130,6 +151,12 @@ std::string answers_table(const io::RunAnswers& a) {
     for (const auto& f : a.fatigue)
       s += fmt::format("  {:<40} {:>16} {:>8.3g} {:>12.4g} {:>12.4g} {:>12.4g}\n", f.quantity + " " + f.item, f.tn_curve, f.M,
                        f.K, f.damage, f.damage_per_hour);
+  }
+  if (!a.rated.empty()) {
+    s += fmt::format("  {:<40} {:>12} {:>12} {:>12} {:>8} {:>8}\n", "rated load", "rated", "allowed", "design", "util.", "SF");
+    for (const auto& r : a.rated)
+      s += fmt::format("  {:<40} {:>12.4g} {:>12.4g} {:>12.4g} {:>8.3f} {:>8.3g}{}\n", r.quantity + " " + r.item, r.rated,
+                       r.allowed, r.design, r.utilisation, r.safety_factor, r.pass ? "" : "  EXCEEDED");
   }
   return s;
 }

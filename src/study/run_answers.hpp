@@ -9,7 +9,11 @@
 //    motion (6 DOF);
 //  - fatigue (post/fatigue.hpp: rainflow + Miner with the scenario's T-N curves,
 //    io/scenario_fatigue.hpp) of every line's fairlead tension and of each hawser given an
-//    mbl and a fatigue curve: damage over the window and per hour.
+//    mbl and a fatigue curve: damage over the window and per hour;
+//  - rated loads (io/scenario_rated.hpp): each line's fairlead and anchor tension, each hawser
+//    with an mbl and each fender against the load allowed; the design load is the larger of the
+//    window's maximum and its Rayleigh MPM (the MPM alone under-estimates a stiffening fender's
+//    or a hawser's peaks, whose distribution is not Gaussian).
 // Generic hook: answer_series() lists the series as (quantity, item, component, unit,
 // values); a caller may append more (arm envelope, ...) before run_answers(series, ...).
 // Depends on: io (record, scenario, answers), post.
@@ -40,13 +44,19 @@ std::vector<AnswerSeries> answer_series(const io::Scenario& sc, const io::Simula
 io::RunAnswers run_answers(const std::vector<double>& time, const std::vector<AnswerSeries>& series,
                            const std::vector<io::FatigueSpec>& fatigue, double start_time);
 
+/// The rated-load rows of `specs` from the statistics rows (matched by quantity and item,
+/// component ""); a spec without its series gives no row.
+std::vector<io::RatedRow> rated_loads(const std::vector<io::RatedSpec>& specs, const std::vector<io::AnswerRow>& statistics);
+
 /// The start of the analysed window: the wave ramp (0 without waves).
 double answers_start_time(const io::Scenario& sc);
 
-/// All of it for a run: run_answers(r.time, answer_series(sc, r), sc.fatigue, answers_start_time(sc)).
+/// All of it for a run: run_answers(r.time, answer_series(sc, r), sc.fatigue, answers_start_time(sc)),
+/// then rated_loads(sc.rated, ...).
 io::RunAnswers run_answers(const io::Scenario& sc, const io::SimulationRecord& r);
 
-/// A short text table (one line per row: joint magnitudes, elements, lines; then fatigue).
+/// A short text table (one line per row: joint magnitudes, elements, lines; then fatigue and
+/// the rated loads).
 std::string answers_table(const io::RunAnswers& a);
 
 }  // namespace abreast::study

@@ -15,7 +15,10 @@
 
 #include "core/error.hpp"
 #include "io/frequency_case.hpp"
+#include "io/scenario_rated.hpp"
 #include "io/scenario_yaml.hpp"
+#include "io/yaml_util.hpp"
+#include "study/run_answers.hpp"
 #include "mbd/curve.hpp"
 #include "io/netcdf_file.hpp"
 #include "io/simulation_output.hpp"
@@ -198,6 +201,85 @@ forces:
   for (const auto& w : res.summary.warnings) ADD_FAILURE() << w;
   ASSERT_EQ(res.record.position.size(), 3u);
   EXPECT_NEAR(res.record.position[2], 0.1, 1e-6);
+}
+
+// Rated loads (io/scenario_rated.hpp, study::rated_loads): what each line, hawser and fender
+// is checked against. A two-segment line (anchor chain of MBL 8 MN, fairlead wire of 5 MN),
+// the safety factor 2.0 and the hawser WLL 0.5 set: every allowed load is the closed form
+// MBL / SF, WLL × MBL, or the fender's rated reaction (given, or its curve's last point).
+const char* const kRated = R"(line_types:
+  - {name: chain, diameter: 0.1, mass_per_length: 150.0, EA: 8.0e8, mbl: 8.0e6}
+  - {name: wire, diameter: 0.08, mass_per_length: 30.0, EA: 5.0e8, mbl: 5.0e6}
+  - {name: rope, diameter: 0.1, mass_per_length: 10.0, EA: 1.0e8}
+lines:
+  - {name: c1, segments: [{type: chain, length: 300.0, elements: 5}, {type: wire, length: 100.0, elements: 2}]}
+  - {name: c2, segments: [{type: rope, length: 300.0, elements: 5}]}
+forces:
+  - {type: hawser, name: h1, mbl: 2.0e6}
+  - {type: hawser, name: h2}
+  - {type: fender, name: f1, curve: [[0.0, 0.0], [1.0, 1.0e6], [2.7, 6.0e6]]}
+  - {type: fender, name: f2, curve: [[0.0, 0.0], [2.7, 6.0e6]], rated_reaction: 5.0e6}
+rated_loads: {line_safety_factor: 2.0, hawser_wll: 0.5}
+)";
+
+TEST(RatedLoads, EachItemIsCheckedAgainstItsClosedFormAllowance) {
+  const abreast::io::YamlReader y(kRated, "r.yaml");
+  const std::vector<abreast::io::RatedSpec> specs = abreast::io::parse_rated_loads(y);
+  ASSERT_EQ(specs.size(), 5u);  // c1 fairlead and anchor; c2 (no mbl) and h2 (no mbl) none
+  const auto at = [&](std::size_t i, const char* q, const char* item, double rated, double allowed) {
+    EXPECT_EQ(specs[i].quantity, q);
+    EXPECT_EQ(specs[i].item, item);
+    EXPECT_EQ(specs[i].rated, rated) << item;
+    EXPECT_EQ(specs[i].allowed, allowed) << item;
+  };
+  at(0, "fairlead_tension", "c1", 5.0e6, 2.5e6);  // the fairlead segment: wire
+  at(1, "anchor_tension", "c1", 8.0e6, 4.0e6);    // the anchor segment: chain
+  at(2, "element_force", "h1", 2.0e6, 1.0e6);
+  at(3, "element_force", "f1", 6.0e6, 6.0e6);     // the curve's last reaction
+  at(4, "element_force", "f2", 5.0e6, 5.0e6);
+  // Defaults: API RP 2SK's 1.67 and MEG4's 0.55.
+  std::string text = kRated;
+  text.erase(text.find("rated_loads:"));
+  const auto d = abreast::io::parse_rated_loads(abreast::io::YamlReader(text, "r.yaml"));
+  EXPECT_DOUBLE_EQ(d[0].allowed, 5.0e6 / 1.67);
+  EXPECT_DOUBLE_EQ(d[2].allowed, 0.55 * 2.0e6);
+
+  // Design load = max(maximum, MPM); utilisation = design / allowed; SF = rated / design.
+  std::vector<abreast::io::AnswerRow> stats = {
+      {"fairlead_tension", "c1", "", "N", {1.0e6, 1.0e5, 8.0e5, 2.4e6, 2.6e6}, 10, 0.1},  // MPM above the max
+      {"anchor_tension", "c1", "", "N", {1.0e6, 1.0e5, 8.0e5, 4.2e6, 1.5e6}, 10, 0.1},    // max above the MPM: fails
+      {"element_force", "h1", "", "N", {3.0e5, 1.0e5, 0.0, 9.0e5, std::nan("")}, 0, 0.0},  // no MPM: the max
+      {"element_force", "f1", "x", "N", {0, 0, 0, 0, 0}, 0, 0.0}};                         // a component: not matched
+  const auto rows = abreast::study::rated_loads(specs, stats);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].design, 2.6e6);
+  EXPECT_DOUBLE_EQ(rows[0].utilisation, 2.6e6 / 2.5e6);
+  EXPECT_FALSE(rows[0].pass);
+  EXPECT_DOUBLE_EQ(rows[0].safety_factor, 5.0e6 / 2.6e6);
+  EXPECT_EQ(rows[1].design, 4.2e6);
+  EXPECT_FALSE(rows[1].pass);
+  EXPECT_EQ(rows[2].design, 9.0e5);
+  EXPECT_DOUBLE_EQ(rows[2].utilisation, 0.9);
+  EXPECT_TRUE(rows[2].pass);
+}
+
+TEST(RatedLoads, BadValuesAreRefusedAtTheirLine) {
+  const auto refused = [](const std::string& text) {
+    try {
+      abreast::io::parse_rated_loads(abreast::io::YamlReader(text, "r.yaml"));
+      return std::string("(accepted)");
+    } catch (const abreast::InputError& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_EQ(refused("rated_loads: {line_safety_factor: 0.9}\n"),
+            "r.yaml:1: key 'line_safety_factor' in rated_loads is below 1 (expected a safety factor >= 1 on the breaking load)");
+  EXPECT_EQ(refused("rated_loads: {hawser_wll: 1.5}\n"),
+            "r.yaml:1: key 'hawser_wll' in rated_loads is outside (0, 1] (expected the working load limit as a fraction of the "
+            "MBL, e.g. 0.55)");
+  EXPECT_EQ(refused("forces:\n  - {type: fender, name: f, curve: [[0, 0], [1, 1]], rated_reaction: -1.0}\n"),
+            "r.yaml:2: key 'rated_reaction' in forces[0] is not positive (expected the fender's rated reaction > 0 N)");
+  EXPECT_EQ(refused("rated_loads: {line_safety: 2}\n").rfind("r.yaml:1: unknown key 'line_safety' in rated_loads", 0), 0u);
 }
 
 }  // namespace

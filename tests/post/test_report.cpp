@@ -118,7 +118,7 @@ TEST(CliReport, LoadingArmAndMooringChainRenderInHeadlessChromium) {
   EXPECT_NE(arm_dom.find("No mooring lines in this run."), std::string::npos) << "a section without data says so";
   const std::string chain_dom = dump_dom(d.path / "chain.html", d.path);
   check_rendered(chain_dom, 1);  // line tensions
-  for (const char* id : {"statistics-fairlead_tension", "statistics-anchor_tension", "fatigue-table"})
+  for (const char* id : {"statistics-fairlead_tension", "statistics-anchor_tension", "fatigue-table", "rated-table"})
     EXPECT_NE(chain_dom.find(std::string("<table id=\"") + id + "\""), std::string::npos) << id;
   EXPECT_NE(chain_dom.find("<td>chain_studless</td>"), std::string::npos);
 }

@@ -125,6 +125,17 @@ TEST(RunAnswers, SimulateWritesTheTableIntoTheRunFile) {
   EXPECT_EQ(s[3], mx);
   EXPECT_EQ(nc.strings("fatigue_item"), (std::vector<std::string>{"fairlead_tension:chain1"}));
   EXPECT_GT(nc.doubles("fatigue_damage_per_hour").at(0), 0.0);
+  // Rated loads (io/scenario_rated.hpp): the chain's fairlead and anchor tension against
+  // MBL / 1.67, the design load the larger of the window's max and MPM.
+  EXPECT_EQ(nc.strings("rated_item"), (std::vector<std::string>{"fairlead_tension:chain1", "anchor_tension:chain1"}));
+  const double mbl = nc.doubles("line_mbl").at(0);
+  EXPECT_EQ(nc.doubles("rated_load"), (std::vector<double>{mbl, mbl}));
+  const auto design = nc.doubles("rated_design"), util = nc.doubles("rated_utilisation");
+  EXPECT_EQ(design.at(0), std::max(s[3], s[4]));
+  EXPECT_DOUBLE_EQ(util.at(0), design[0] / (mbl / 1.67));
+  EXPECT_EQ(nc.doubles("rated_pass").at(0), util[0] <= 1.0 ? 1.0 : 0.0);  // (an int variable, read as doubles)
+  EXPECT_NE(r.out.find("\"rated\": [{\"name\": \"fairlead_tension:chain1\""), std::string::npos);
+  EXPECT_NE(r.err.find("rated load"), std::string::npos) << r.err;
 }
 
 }  // namespace
