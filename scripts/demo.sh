@@ -183,6 +183,14 @@ with netCDF4.Dataset(sys.argv[1]) as d:
     items = [str(s) for s in d["fatigue_item"][:]]
     k = int(np.argmax(dmg))
     print(f"  fatigue: largest damage per hour {dmg[k]:.3g} ({items[k]}): {1 / dmg[k] / 8766:.3g} years in this sea state")
+    util = np.asarray(d["rated_utilisation"][:], float)
+    rated = [str(s) for s in d["rated_item"][:]]
+    kinds = [str(s) for s in d["rated_kind"][:]]
+    for kind in ("line", "hawser", "fender"):
+        ks = [i for i in range(len(rated)) if kinds[i] == kind]
+        if ks:
+            i = max(ks, key=lambda i: util[i])
+            print(f"  rated loads, {kind}s: largest utilisation {util[i]:.2f} ({rated[i]}; design load / allowed)")
 PY
 }
 step "reference job: key answers" answers
