@@ -3,6 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <numbers>
+#include <vector>
 #include <limits>
 #include <stdexcept>
 
@@ -11,6 +14,47 @@ namespace abreast::post {
 double most_probable_maximum(double mean, double std, long n) {
   if (n < 1) return std::numeric_limits<double>::quiet_NaN();
   return mean + std * std::sqrt(2.0 * std::log(static_cast<double>(n)));
+}
+
+double low_frequency_periodogram(std::span<const double> x, double mean, int frequencies) {
+  const std::size_t n = x.size();
+  if (frequencies < 1 || n < 4 * static_cast<std::size_t>(frequencies)) return std::numeric_limits<double>::quiet_NaN();
+  // e^{−2πi m/n}, m = 0 … n − 1: the term of sample i at ω_j is w[(i j) mod n].
+  std::vector<std::complex<double>> w(n);
+  for (std::size_t m = 0; m < n; ++m) w[m] = std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>(m) / static_cast<double>(n));
+  double sum = 0.0;
+  for (std::size_t j = 1; j <= static_cast<std::size_t>(frequencies); ++j) {
+    std::complex<double> a = 0.0;
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      a += (x[i] - mean) * w[m];
+      m += j;
+      if (m >= n) m -= n;
+    }
+    sum += std::norm(a) / static_cast<double>(n);
+  }
+  return sum / frequencies;
+}
+
+SamplingError sampling_error(std::span<const double> x, int frequencies) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::size_t n = x.size();
+  if (frequencies < 1 || n < 4 * static_cast<std::size_t>(frequencies)) return {nan, nan};
+  double mean = 0.0;
+  for (const double v : x) mean += v;
+  mean /= static_cast<double>(n);
+  std::vector<double> y(n);
+  double var = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    y[i] = (x[i] - mean) * (x[i] - mean);
+    var += y[i];
+  }
+  var /= static_cast<double>(n);
+  SamplingError e;
+  e.mean = std::sqrt(low_frequency_periodogram(x, mean, frequencies) / static_cast<double>(n));
+  const double se_var = std::sqrt(low_frequency_periodogram(y, var, frequencies) / static_cast<double>(n));
+  e.std = var > 0.0 ? se_var / (2.0 * std::sqrt(var)) : 0.0;
+  return e;
 }
 
 SeriesStatistics statistics(std::span<const double> t, std::span<const double> x) {
@@ -32,7 +76,7 @@ SeriesStatistics statistics(std::span<const double> t, std::span<const double> x
     s.max = std::max(s.max, x[i]);
   }
   if (n == 0) {
-    s.mean = s.std = s.min = s.max = s.up_crossing_rate = s.mpm = nan;
+    s.mean = s.std = s.min = s.max = s.up_crossing_rate = s.mpm = s.mean_standard_error = s.std_standard_error = nan;
     return s;
   }
   s.mean = sum / static_cast<double>(n);
@@ -49,6 +93,13 @@ SeriesStatistics statistics(std::span<const double> t, std::span<const double> x
   s.duration = t1 - t0;
   s.up_crossing_rate = s.duration > 0.0 ? static_cast<double>(s.up_crossings) / s.duration : nan;
   s.mpm = most_probable_maximum(s.mean, s.std, s.up_crossings);
+  std::vector<double> kept;
+  kept.reserve(static_cast<std::size_t>(n));
+  for (const double v : x)
+    if (!std::isnan(v)) kept.push_back(v);
+  const SamplingError e = sampling_error(kept);
+  s.mean_standard_error = e.mean;
+  s.std_standard_error = e.std;
   return s;
 }
 
