@@ -44,7 +44,9 @@ void write_run_answers(NetcdfFile& nc, const RunAnswers& a) {
     strings("answer_component", d, c);
     strings("answer_unit", d, u);
     doubles("answer_statistics", {d, st}, "answer_unit",
-            "mean, std, min, max and most probable maximum (mean + std sqrt(2 ln N)) over the analysed window", values);
+            "mean, std, min, max and most probable maximum (mean + std sqrt(2 ln N)) over the analysed window, "
+            "and the standard errors of the mean and std estimated from the record",
+            values);
     doubles("answer_up_crossing_rate", {d}, "Hz", "zero-up-crossing rate (crossings of the mean)", rate);
     const int v_up = nc.define_int("answer_up_crossings", {d});
     nc.put_attribute(v_up, "long_name", std::string("zero-up-crossings N in the analysed window"));

@@ -1,8 +1,10 @@
 // The answers of a run (study/run_answers.hpp computes them) as the simulation file holds
 // them (docs/design/INTERFACES.md "Answers of a run") and as the run summary's `answers`
-// JSON object. A generic table: one row per (quantity, item, component) with the five
-// statistics mean, std, min, max, mpm (dim `statistic`), and one row per fatigue item.
-//   dims statistic (5), answer, fatigue_item
+// JSON object. A generic table: one row per (quantity, item, component) with the seven
+// statistics mean, std, min, max, mpm, mean_standard_error, std_standard_error (dim
+// `statistic`; the standard errors are the sampling error estimated from the record,
+// post/statistics.hpp), and one row per fatigue item.
+//   dims statistic (7), answer, fatigue_item
 //   statistic (statistic: names), answer (answer: "QUANTITY:ITEM:COMPONENT"), answer_quantity,
 //   answer_item, answer_component, answer_unit (answer: strings), answer_statistics
 //   (answer, statistic), answer_up_crossings (answer, int), answer_up_crossing_rate (answer, Hz);
@@ -22,14 +24,17 @@ namespace abreast::io {
 class NetcdfFile;
 
 /// The names of the `statistic` dimension, in order.
-inline constexpr std::array<const char*, 5> kStatisticNames = {"mean", "std", "min", "max", "mpm"};
+/// mean_standard_error, std_standard_error: the sampling error of the mean and std estimated
+/// from the record (post::sampling_error), added after the first five.
+inline constexpr std::array<const char*, 7> kStatisticNames = {"mean", "std", "min", "max", "mpm", "mean_standard_error",
+                                                               "std_standard_error"};
 
 struct AnswerRow {
   std::string quantity;   ///< the record's variable: joint_force, joint_torque, element_force, fairlead_tension, motion, ...
   std::string item;       ///< the joint, force element, line or body
   std::string component;  ///< x, y, z, magnitude, a DOF name, or "" for a scalar series
   std::string unit;
-  std::array<double, 5> values{};  ///< mean, std, min, max, mpm
+  std::array<double, 7> values{};  ///< mean, std, min, max, mpm, mean_standard_error, std_standard_error
   long up_crossings = 0;
   double up_crossing_rate = 0.0;   ///< Hz
   std::string name() const { return quantity + ":" + item + ":" + component; }

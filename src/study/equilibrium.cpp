@@ -30,15 +30,16 @@ void at_rest(mbd::SimulationData& d) {
 
 }  // namespace
 
-EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& sim) {
+RestState relax(const io::Scenario& s) {
   if (!s.equilibrium) throw std::invalid_argument("relax_to_equilibrium: the scenario has no equilibrium options");
   const io::EquilibriumOptions& o = *s.equilibrium;
   const mbd::Model& model = s.model;
   const int nb = static_cast<int>(model.bodies.size());
-  EquilibriumReport r;
+  RestState out;
+  EquilibriumReport& r = out.report;
   if (nb == 0) {
     r.converged = true;
-    return r;
+    return out;
   }
   // The calm model: without the wave-driven elements, with the relaxation damping.
   mbd::Model calm = model;
@@ -106,18 +107,25 @@ EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& si
   r.time = relax.time();
 
   // The rest state, and its residual: one more step from rest.
-  mbd::SimulationData rest = relax.data();
-  at_rest(rest);
+  out.data = relax.data();
+  at_rest(out.data);
   {
     mbd::Simulator check(calm, s.options);
-    mbd::SimulationData c = rest;
+    mbd::SimulationData c = out.data;
     check.set_data(c);
     check.step();
     r.acceleration = max_speed(check.state(), rg) / h;
   }
+  return out;
+}
 
+void apply_rest_state(const RestState& rest_state, mbd::Simulator& sim) {
+  const mbd::SimulationData& rest = rest_state.data;
   // The run's simulator: the relaxed poses, lines and rows; its other elements as at t = 0.
   mbd::SimulationData d = sim.data();
+  if (rest.bodies.empty()) return;  // nothing relaxed (no bodies)
+  if (rest.bodies.size() != d.bodies.size() || rest.row_lambda.size() != d.row_lambda.size())
+    throw std::invalid_argument("apply_rest_state: the rest state is of another model (body or constraint row counts differ)");
   d.bodies = rest.bodies;
   d.angular_momentum = rest.angular_momentum;
   d.row_gdot = rest.row_gdot;
@@ -128,18 +136,27 @@ EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& si
     mbd::Force* target = d.elements[e];
     const std::string type = target->type();
     if (type != "mooring_line" && type != "hawser" && type != "fender" && type != "spring") continue;
-    for (std::size_t k = 0; k < rest.elements.size(); ++k) {
+    bool found = false;
+    for (std::size_t k = 0; k < rest.elements.size() && !found; ++k) {
       const mbd::Force* source = rest.elements[k];
       if (source->name() != target->name() || source->type() != target->type()) continue;
       std::vector<double> state;
       source->save_state(state);
       std::span<const double> in(state);
       target->load_state(in);
-      break;
+      found = true;
     }
+    if (!found)
+      throw std::invalid_argument("apply_rest_state: the rest state has no " + type + " '" + target->name() +
+                                  "' (it is of another model)");
   }
   sim.set_data(d);
-  return r;
+}
+
+EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& sim) {
+  const RestState r = relax(s);
+  apply_rest_state(r, sim);
+  return r.report;
 }
 
 }  // namespace abreast::study

@@ -26,6 +26,11 @@
 // Residual: from that rest state one step of the relaxation model gives each body's
 // acceleration a = Δv/h (the damping does not act at v = 0): its largest |a| (m/s², and r_g|α|)
 // is the static residual the summary reports.
+// Reuse (relax() / apply_rest_state()): the rest state depends on the scenario but not on its
+// waves (the wave-driven elements are left out of the relaxation), so runs that differ only in
+// their `waves` section (a sweep over seeds or headings, study/scenario_runs.hpp) can relax once
+// and start each run from the same RestState: apply_rest_state() does exactly what the
+// relaxation's own end does, so the run is bit for bit the one that relaxed itself.
 // Measured on the reference job's coarse case (tests/offloading/test_offloading_statics.cpp):
 // 4010 steps of 0.05 s to rest, residual 1.2e-5 m/s², line tensions +0.02 % of the elastic
 // catenary, the carrier's sway forces balanced to 190 N of 153 kN (docs/offloading.md).
@@ -50,8 +55,22 @@ struct EquilibriumReport {
   bool pretension_converged = true;
 };
 
-/// Relaxes scenario `s` (which must have `equilibrium`) and moves `sim` (a simulator of s.model
-/// at t = 0, no step taken) to the rest state. @throws std::invalid_argument from the engine.
+/// The relaxed calm system at rest (velocities and angular momenta zero) and its report.
+struct RestState {
+  mbd::SimulationData data;  ///< the relaxation model's data at rest (its elements: the calm model's)
+  EquilibriumReport report;
+};
+
+/// Relaxes scenario `s` (which must have `equilibrium`). @throws std::invalid_argument from the engine.
+RestState relax(const io::Scenario& s);
+
+/// Moves `sim` (a simulator at t = 0, no step taken) to `rest`: the relaxed poses, rows, and
+/// the state of its lines, hawsers, fenders and springs (by name and type); its other elements
+/// keep their state, the time stays 0. @throws std::invalid_argument when `rest` is not of
+/// sim's model (the body or row counts differ, or one of those elements has no namesake).
+void apply_rest_state(const RestState& rest, mbd::Simulator& sim);
+
+/// relax(s), then apply_rest_state to `sim`; the report.
 EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& sim);
 
 }  // namespace abreast::study

@@ -84,7 +84,7 @@ io::RunAnswers run_answers(const std::vector<double>& time, const std::vector<An
   for (const AnswerSeries& s : series) {
     if (s.values.size() != time.size()) continue;
     const post::SeriesStatistics st = post::statistics(t, std::span<const double>(s.values).subspan(std::min(i0, s.values.size())));
-    io::AnswerRow row{s.quantity, s.item, s.component, s.unit, {st.mean, st.std, st.min, st.max, st.mpm},
+    io::AnswerRow row{s.quantity, s.item, s.component, s.unit, {st.mean, st.std, st.min, st.max, st.mpm, st.mean_standard_error, st.std_standard_error},
                       st.up_crossings, st.up_crossing_rate};
     a.statistics.push_back(row);
   }
@@ -118,12 +118,13 @@ std::string answers_table(const io::RunAnswers& a) {
   for (const auto& r : a.statistics) {
     if (r.quantity == "motion" || (r.quantity.rfind("joint_", 0) == 0 && r.component != "magnitude")) continue;
     if (!header) {
-      s += fmt::format("  {:<40} {:>12} {:>12} {:>12} {:>12} {:>12}  unit\n", "quantity", "mean", "std", "min", "max", "mpm");
+      s += fmt::format("  {:<40} {:>12} {:>9} {:>12} {:>9} {:>12} {:>12} {:>12}  unit\n", "quantity", "mean", "± se", "std",
+                       "± se", "min", "max", "mpm");
       header = true;
     }
     const std::string label = r.quantity + " " + r.item + (r.component.empty() || r.component == "magnitude" ? "" : " " + r.component);
-    s += fmt::format("  {:<40} {:>12.4g} {:>12.4g} {:>12.4g} {:>12.4g} {:>12.4g}  {}\n", label, r.values[0], r.values[1],
-                     r.values[2], r.values[3], r.values[4], r.unit);
+    s += fmt::format("  {:<40} {:>12.4g} {:>9.2g} {:>12.4g} {:>9.2g} {:>12.4g} {:>12.4g} {:>12.4g}  {}\n", label, r.values[0],
+                     r.values[5], r.values[1], r.values[6], r.values[2], r.values[3], r.values[4], r.unit);
   }
   if (!a.fatigue.empty()) {
     s += fmt::format("  {:<40} {:>16} {:>8} {:>12} {:>12} {:>12}\n", "fatigue", "T-N curve", "M", "K", "damage", "damage/h");

@@ -2,7 +2,8 @@
 // record (io::SimulationRecord) and its scenario, over the analysed window t ≥ start_time
 // (default: the wave ramp's end, waves.ramp; 0 without waves), the record at t = 0 (the
 // initial state, before any step, where joints have no multipliers yet) always left out,
-//  - statistics (post/statistics.hpp: mean, std, min, max, Rayleigh MPM, up-crossing rate) of
+//  - statistics (post/statistics.hpp: mean, std, min, max, Rayleigh MPM, up-crossing rate, and
+//    the standard errors of the mean and std estimated from the record) of
 //    every joint's force and moment (x, y, z and magnitude; joint_force / joint_torque: the
 //    load body1 exerts on body2, global), every spring, hawser and fender force
 //    (element_force), every line's fairlead and anchor tension, and every floating body's
@@ -46,7 +47,8 @@ double answers_start_time(const io::Scenario& sc);
 /// All of it for a run: run_answers(r.time, answer_series(sc, r), sc.fatigue, answers_start_time(sc)).
 io::RunAnswers run_answers(const io::Scenario& sc, const io::SimulationRecord& r);
 
-/// A short text table (one line per row: joint magnitudes, elements, lines; then fatigue).
+/// A short text table (one line per row: joint magnitudes, elements, lines, with mean ± se and
+/// std ± se; then fatigue).
 std::string answers_table(const io::RunAnswers& a);
 
 }  // namespace abreast::study

@@ -17,6 +17,7 @@
 #include "io/netcdf_file.hpp"
 #include "io/scenario_yaml.hpp"
 #include "io/simulation_output.hpp"
+#include "study/equilibrium.hpp"
 #include "study/frequency_study.hpp"
 
 namespace abreast::study {
@@ -164,6 +165,19 @@ std::string scenario_identity(const std::string& scenario_file, const std::vecto
   return identity_of(text + io::overrides_text(overrides), database, loading);
 }
 
+std::string equilibrium_identity(const std::string& scenario_file, const std::vector<io::YamlOverride>& overrides) {
+  const io::YamlReader y(read_text(scenario_file, "scenario file"), scenario_file, overrides);
+  YAML::Node root = YAML::Clone(y.root());
+  if (root.IsMap()) root.remove("waves");
+  YAML::Emitter e;
+  e << root;
+  // The database and the loading cases as scenario_identity has them (its text part replaced).
+  const std::string id = scenario_identity(scenario_file, overrides);
+  const std::size_t db = id.find("; database ");
+  return fmt::format("abreast {}; scenario without waves {}{}", ABREAST_VERSION, text_digest(e.c_str()),
+                     db == std::string::npos ? std::string() : id.substr(db));
+}
+
 std::string scenario_identity(const io::Scenario& s) {
   return identity_of(s.text, s.floating ? s.floating->database_file : std::string(), s.loading_files);
 }
@@ -265,6 +279,8 @@ SweepResult run_sweep(const std::string& scenario_file, const std::vector<io::Ya
   result.columns.push_back("termination");
   const std::size_t fixed_columns = result.columns.size();
   std::map<std::string, std::size_t> column;  // quantity.statistic → index
+  // The static equilibria relaxed so far, by equilibrium_identity, and the run that relaxed each.
+  std::map<std::string, std::pair<std::shared_ptr<const RestState>, int>> rests;
   for (int i = 0; i < count; ++i) {
     SweepRun run;
     run.index = i;
@@ -302,7 +318,15 @@ SweepResult run_sweep(const std::string& scenario_file, const std::vector<io::Ya
     } else {
       log(fmt::format("run {}/{} ({})", i + 1, count, values));
       const io::Scenario sc = io::read_scenario(scenario_file, overrides);
-      const SimulationResult r = run_simulation(sc, {}, cb.run_progress ? cb.run_progress(run) : ProgressCallback{});
+      SimulationOptions options;
+      const std::string rest_key = sc.equilibrium ? equilibrium_identity(scenario_file, overrides) : std::string();
+      if (const auto it = rests.find(rest_key); sc.equilibrium && it != rests.end()) {
+        options.rest_state = it->second.first;
+        log(fmt::format("run {}/{}: reusing the static equilibrium of run {} (the same scenario but its waves)", i + 1, count,
+                        it->second.second + 1));
+      }
+      const SimulationResult r = run_simulation(sc, options, cb.run_progress ? cb.run_progress(run) : ProgressCallback{});
+      if (sc.equilibrium && r.rest_state && !rests.count(rest_key)) rests.emplace(rest_key, std::make_pair(r.rest_state, i));
       io::OutputAttributes attributes = output_attributes(scenario_file, r);
       attributes.scenario_identity = scenario_identity(sc);
       io::write_simulation(run.output, r.record, attributes);

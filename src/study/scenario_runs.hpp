@@ -16,7 +16,10 @@
 //    DIR/run_<i>.nc, and one table DIR/sweep.csv: a row per run with the swept values, then
 //    each named statistic of each quantity of its run file (run_quantities). Runs whose file
 //    has the run's identity are not recomputed (a killed sweep resumes); every row is computed
-//    from the run file, so a resumed sweep writes the same table as an unbroken one.
+//    from the run file, so a resumed sweep writes the same table as an unbroken one. A scenario
+//    with `simulation.equilibrium` relaxes once per equilibrium_identity (the scenario without
+//    its `waves`): the runs after start from that rest state (SimulationOptions::rest_state),
+//    bit for bit the run that relaxes itself (study/equilibrium.hpp "Reuse"; tested).
 // Statistics of sweep.csv (default_statistics; the table's own contract, INTERFACES.md "Runs
 // of a scenario"): std = sqrt(Σ(x − x̄)²/N) over all N recorded samples (t = 0 included,
 // population form), max = the largest sample (signed; NaN when any sample is NaN, so that a
@@ -66,6 +69,11 @@ DatabaseAction prepare_database(const std::string& scenario_file, const std::vec
 std::string scenario_identity(const std::string& scenario_file, const std::vector<io::YamlOverride>& overrides);
 /// The identity of a parsed scenario.
 std::string scenario_identity(const io::Scenario& s);
+
+/// The identity of a run's static equilibrium (simulation.equilibrium, study/equilibrium.hpp):
+/// as scenario_identity, but of the scenario's YAML tree (after the overrides) without its
+/// `waves` section, as yaml-cpp emits it. Runs with the same one relax to the same rest state.
+std::string equilibrium_identity(const std::string& scenario_file, const std::vector<io::YamlOverride>& overrides);
 
 /// One statistic of a series, by name (a column suffix of the sweep table).
 struct NamedStatistic {

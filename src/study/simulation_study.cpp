@@ -67,7 +67,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   } catch (const std::invalid_argument& e) {
     throw InputError(sc.file, e.what(), "a consistent scenario");
   }
-  SimulationResult result{io::SimulationRecord(sc.model), {}, {}};
+  SimulationResult result{io::SimulationRecord(sc.model), {}, {}, {}};
   Summary& s = result.summary;
   SimulationSummary& m = s.simulation;
   s.study = "simulation";
@@ -118,12 +118,15 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   if (sc.arms) set_up_arms(*sc.arms, result.record);
   // Static equilibrium in calm water before the run (study/equilibrium.hpp).
   if (sc.equilibrium && options.resume_from.empty()) {
-    EquilibriumReport eq;
+    std::shared_ptr<const RestState> rest = options.rest_state;
     try {
-      eq = relax_to_equilibrium(sc, *sim);
+      if (!rest) rest = std::make_shared<const RestState>(relax(sc));
+      apply_rest_state(*rest, *sim);
     } catch (const std::invalid_argument& e) {
       throw InputError(sc.file, e.what(), "a system that comes to rest in calm water");
     }
+    result.rest_state = rest;
+    const EquilibriumReport& eq = rest->report;
     m.equilibrium = true;
     m.equilibrium_steps = eq.steps;
     m.equilibrium_time = eq.time;

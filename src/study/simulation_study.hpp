@@ -16,6 +16,7 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <string>
 
 #include "io/scenario_yaml.hpp"
@@ -24,6 +25,8 @@
 #include "study/summary.hpp"
 
 namespace abreast::study {
+
+struct RestState;  // study/equilibrium.hpp
 
 struct SimulationOptions {
   /// Stop at the first step whose state (positions, velocities, energy) is NaN or Inf,
@@ -43,6 +46,11 @@ struct SimulationOptions {
   /// A checkpoint of the same scenario (text, database, abreast version) to continue from;
   /// empty: start at t = 0. May be checkpoint_path itself.
   std::string resume_from;
+  /// The static equilibrium to start from instead of relaxing (a scenario with
+  /// `simulation.equilibrium`): the rest_state of an earlier run of the same scenario but its
+  /// `waves` (study/equilibrium.hpp "Reuse"; the caller vouches for that, as run_sweep does by
+  /// a digest). The summary reports its relaxation. Null: relax.
+  std::shared_ptr<const RestState> rest_state;
 
   /// True when the options can be used; otherwise false and, if `why` is given, the reason.
   bool is_valid(std::string* why = nullptr) const;
@@ -53,6 +61,8 @@ struct SimulationResult {
   Summary summary;
   /// Statistics and fatigue of the run (study/run_answers.hpp); also summary.answers_json.
   io::RunAnswers answers;
+  /// The static equilibrium the run started from (relaxed or given); null without one.
+  std::shared_ptr<const RestState> rest_state;
 };
 
 /// Runs scenario `s` (io::read_scenario). Throws abreast::InputError for a model the

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "core/error.hpp"
 #include "io/netcdf_file.hpp"
 #include "io/scenario_yaml.hpp"
+#include "post/statistics.hpp"
 #include "study/run_answers.hpp"
 
 namespace {
@@ -42,6 +44,10 @@ TEST(RunAnswers, WindowStatisticsAndFatigueOfAGivenSeries) {
   EXPECT_NEAR(s.values[3], 7.0, 1e-12);
   EXPECT_EQ(s.up_crossings, 90);
   EXPECT_NEAR(s.values[4], s.values[0] + s.values[1] * std::sqrt(2.0 * std::log(90.0)), 1e-12);
+  // The standard errors are post::sampling_error's of the window's samples.
+  const auto e = abreast::post::sampling_error(std::span<const double>(x).subspan(200));
+  EXPECT_EQ(s.values[5], e.mean);
+  EXPECT_EQ(s.values[6], e.std);
   ASSERT_EQ(a.fatigue.size(), 1u);
   const double expected = 90.0 * std::pow(4.0 / 100.0, 3.36) / 1000.0;
   EXPECT_NEAR(a.fatigue[0].damage, expected, 1e-9 * expected);
@@ -114,7 +120,8 @@ TEST(RunAnswers, SimulateWritesTheTableIntoTheRunFile) {
   EXPECT_NE(r.err.find("fairlead_tension chain1"), std::string::npos) << r.err;
   EXPECT_NE(r.out.find("\"answers\": {\"start_time\""), std::string::npos);
   const abreast::io::NetcdfReader nc(d.path / "run.nc");
-  EXPECT_EQ(nc.strings("statistic"), (std::vector<std::string>{"mean", "std", "min", "max", "mpm"}));
+  EXPECT_EQ(nc.strings("statistic"), (std::vector<std::string>{"mean", "std", "min", "max", "mpm", "mean_standard_error",
+                                                                "std_standard_error"}));
   const auto names = nc.strings("answer");
   ASSERT_EQ(names, (std::vector<std::string>{"fairlead_tension:chain1:", "anchor_tension:chain1:"}));
   const auto s = nc.doubles("answer_statistics");

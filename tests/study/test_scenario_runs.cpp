@@ -11,10 +11,15 @@
 //    --set, and a table whose rows are the statistics of those files (max compared exactly with
 //    the file's series, std with a two-pass sum to 1e-12); deleting a run file and running the
 //    sweep again recomputes that run only and writes the same table, byte for byte.
+//  - a sweep over the waves of a scenario with simulation.equilibrium relaxes once: the runs
+//    after the first start from its rest state (the log says so), and each run file is bit for
+//    bit the single run that relaxes itself; equilibrium_identity ignores the waves section
+//    and nothing else (a changed force is another identity).
 // The case is the examples' barge at a 0.2 m panel size (66 panels) and 13 frequencies (the
 // frequency study takes about 0.2 s); the runs are 4 s of 0.01 s steps.
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -365,6 +370,78 @@ TEST(Sweep, RunsEqualSingleRunsAndAResumedSweepWritesTheSameTable) {
   ASSERT_EQ(other.exit_code, 0) << other.err;
   EXPECT_NE(slurp(dir.path / "sw/sweep.csv"), table);
   EXPECT_NEAR(io::NetcdfReader(dir.path / "sw/run_0.nc").doubles("time").back(), 2.0, 1e-12);  // 200 steps summed
+}
+
+// The barge pushed 3 N in surge against its soft mooring and a spring to the ground: the
+// equilibrium moves it ≈ 3/(150 + 50) m aft of the database's position before the waves.
+const char* kScenarioCalm = R"(simulation:
+  duration: 4.0
+  time_step: 0.01
+  output_step: 0.05
+  equilibrium: {method: dynamic_relaxation, tolerance: 1.0e-6, hold_time: 1.0, max_time: 200.0, damping_time: 1.0}
+hydrodynamics: {case: case.yaml, database: cache.nc, radiation: convolution}
+bodies:
+  - name: barge
+    hydrodynamic_body: barge
+forces:
+  - {type: linear, name: soft_mooring, bodies: [barge],
+     stiffness: [[150, 0, 0, 0, 0, 0], [0, 150, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0],
+                 [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 0], [0, 0, 0, 0, 0, 75]]}
+  - {type: constant, name: push, body: barge, force: [3.0, 0.0, 0.0]}
+  - {type: spring, name: tether, body1: ground, point1: [-2.0, 0.0, 0.0], body2: barge, point2: [-1.2, 0.0, 0.0],
+     stiffness: 50.0, rest_length: 0.8}
+waves:
+  type: irregular
+  spectrum: {type: jonswap, hs: 0.03, tp: 1.0, gamma: 3.3}
+  components: 30
+  seed: 1
+  heading_deg: 45
+  ramp: 1.0
+)";
+
+TEST(Sweep, RunsOfOneCalmSystemShareTheEquilibriumBitForBit) {
+  ScratchDir dir("runs_sweep_equilibrium");
+  write(dir.path / "case.yaml", kCase);
+  write(dir.path / "scen.yaml", kScenarioCalm);
+  const std::string file = (dir.path / "scen.yaml").string();
+  const auto id = [&](const std::vector<io::YamlOverride>& o) { return study::equilibrium_identity(file, o); };
+  EXPECT_EQ(id({}), id({{"waves.seed", "7", "--set"}, {"waves.heading_deg", "90", "--set"}}));
+  EXPECT_NE(id({}), id({{"forces.1.force", "[4.0, 0.0, 0.0]", "--set"}}));
+  const auto r = run_abreast("simulate scen.yaml --sweep waves.heading_deg=0,90 --sweep waves.seed=1,2 -o sw", dir.path);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (int i = 2; i <= 4; ++i)
+    EXPECT_THAT(r.err, HasSubstr(fmt::format("run {}/4: reusing the static equilibrium of run 1 (the same scenario but its waves)", i)));
+  EXPECT_THAT(r.err, ::testing::Not(HasSubstr("run 1/4: reusing the static equilibrium")));
+  const char* combos[4][2] = {{"0", "1"}, {"0", "2"}, {"90", "1"}, {"90", "2"}};
+  for (int i = 0; i < 4; ++i) {
+    const std::string single = "single_" + std::to_string(i) + ".nc";
+    ASSERT_EQ(run_abreast(fmt::format("simulate scen.yaml -o {} --quiet --set waves.heading_deg={} --set waves.seed={}",
+                                      single, combos[i][0], combos[i][1]),
+                          dir.path)
+                  .exit_code,
+              0);
+    const io::NetcdfReader a(dir.path / "sw" / ("run_" + std::to_string(i) + ".nc")), b(dir.path / single);
+    // Bit for bit (memcmp: a NaN statistic, an mpm without up-crossings, equals itself).
+    for (const char* v : {"time", "position", "orientation", "velocity", "motion", "excitation_force", "radiation_force",
+                          "element_force", "answer_statistics"}) {
+      const std::vector<double> va = a.doubles(v), vb = b.doubles(v);
+      ASSERT_EQ(va.size(), vb.size()) << v;
+      EXPECT_EQ(std::memcmp(va.data(), vb.data(), va.size() * sizeof(double)), 0) << v << " of run " << i;
+    }
+    // The summary reports the relaxation it started from, the same in both.
+    const std::string sa = a.text_attribute("summary"), sb = b.text_attribute("summary");
+    const auto key = [](const std::string& json, const std::string& k) {
+      const std::size_t p = json.find("\"" + k + "\": ");
+      return p == std::string::npos ? std::string("missing") : json.substr(p, json.find_first_of(",}", p) - p);
+    };
+    for (const char* k : {"equilibrium_steps", "equilibrium_time", "equilibrium_acceleration"}) {
+      EXPECT_NE(key(sa, k), "missing") << k;
+      EXPECT_EQ(key(sa, k), key(sb, k)) << k << " of run " << i;
+    }
+    // The equilibrium moved the barge: surge ≈ 3 N / 200 N/m at t = 0 (the mooring's stiffness
+    // and the spring's; the hydrostatics have no surge term).
+    EXPECT_NEAR(a.doubles("motion").at(0), 3.0 / 200.0, 1e-3) << "run " << i;
+  }
 }
 
 TEST(Sweep, BadArguments) {
