@@ -5,3 +5,6 @@
 # hawser pull against its fender reactions).
 abreast_test(test_offloading unit ${CMAKE_CURRENT_LIST_DIR}/test_offloading_unit.cpp DEPS abreast_mbd abreast_io)
 abreast_test(test_offloading_statics validation ${CMAKE_CURRENT_LIST_DIR}/test_offloading_statics.cpp DEPS abreast_study abreast_io)
+# "Done when" 3, second half: statistics over 10 seeds of the coarse case scatter as the
+# sampling error of each run says (study/equilibrium relaxed once and reused).
+abreast_test(test_offloading_seeds validation ${CMAKE_CURRENT_LIST_DIR}/test_offloading_seeds.cpp DEPS abreast_study abreast_io)
