@@ -18,7 +18,7 @@ Sections, each written only when the file has what it needs (the rest is skipped
   lines          fairlead and anchor tension per line (its MBL dashed when the
                  tension reaches half of it)
   elements       element_force of the springs, hawsers and fenders the answers list
-  statistics     the answers table (answer_*: mean, std, min, max, mpm per quantity)
+  statistics     the answers table (answer_*: mean, std, min, max, mpm and the standard errors of mean and std per quantity)
   fatigue        fatigue_* (T-N curve, damage over the window, per hour, life in years)
   transfer       body_mass (time, body) and body_cog (time, body, xyz) along a cargo transfer,
                  a table at up to 7 instants; gz (.., heel) against heel when the file has it

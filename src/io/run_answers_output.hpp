@@ -57,7 +57,7 @@ struct RunAnswers {
 void write_run_answers(NetcdfFile& nc, const RunAnswers& a);
 
 /// {"start_time", "end_time", "statistics": [{"name", "quantity", "item", "component", "unit",
-/// "mean", "std", "min", "max", "mpm", "up_crossing_rate"}], "fatigue": [{"name", "quantity",
+/// "mean", "std", "min", "max", "mpm", "mean_standard_error", "std_standard_error", "up_crossing_rate"}], "fatigue": [{"name", "quantity",
 /// "item", "tn_curve", "mbl", "M", "K", "mean_ratio", "cycles", "damage", "damage_per_hour"}]}
 std::string run_answers_json(const RunAnswers& a);
 
