@@ -28,10 +28,12 @@
 // (x − x̄)² has the envelope of the slow-drift resonance, whose correlation time is not short
 // against T/K = 71 s, so its spectrum falls across [0, ω_K] and the average underestimates it;
 // with K = 4 and 2 the gap widths' ρ falls to 1.8 and 1.5 (printed). A 3-hour record has
-// T/K = 1350 s. And the means of the surge and the line tensions scatter far less than
-// predicted (ρ 0.1–0.5): the slow offset under the (deterministic) mean drift force after the
-// ramp is the same transient in every seed, so it is not in the scatter, but it is in each
-// record's low frequencies.
+// T/K = 1350 s. And the means of the FLNG's surge and of the line tensions scatter far less
+// than predicted (ρ 0.1–0.5): the FLNG's slow surge resonance (a period of about 240 s seen in
+// the records, ω ≈ 0.026 rad/s, lightly damped, in a different phase seed to seed) lies inside
+// [0, ω_K] (ω_2 = 0.022, ω_3 = 0.033 rad/s), where the estimator takes the spectrum for flat,
+// while the mean of a resonant narrow-band record scatters by its much smaller f(0) and edge
+// effect: the estimate is high.
 // Measured: the ratios are printed for every answer (ρ of the asserted ones: see the report
 // in docs/offloading.md). CPU: about 40 s (10 runs of 3 s, the relaxation 10 s once).
 #include <algorithm>
