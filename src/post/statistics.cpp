@@ -16,12 +16,17 @@ double most_probable_maximum(double mean, double std, long n) {
   return mean + std * std::sqrt(2.0 * std::log(static_cast<double>(n)));
 }
 
-double low_frequency_periodogram(std::span<const double> x, double mean, int frequencies) {
-  const std::size_t n = x.size();
-  if (frequencies < 1 || n < 4 * static_cast<std::size_t>(frequencies)) return std::numeric_limits<double>::quiet_NaN();
-  // e^{−2πi m/n}, m = 0 … n − 1: the term of sample i at ω_j is w[(i j) mod n].
+namespace {
+
+// e^{−2πi m/n}, m = 0 … n − 1: the term of sample i at ω_j is w[(i j) mod n].
+std::vector<std::complex<double>> twiddles(std::size_t n) {
   std::vector<std::complex<double>> w(n);
   for (std::size_t m = 0; m < n; ++m) w[m] = std::polar(1.0, -2.0 * std::numbers::pi * static_cast<double>(m) / static_cast<double>(n));
+  return w;
+}
+
+double spectral_average(std::span<const double> x, double mean, int frequencies, const std::vector<std::complex<double>>& w) {
+  const std::size_t n = x.size();
   double sum = 0.0;
   for (std::size_t j = 1; j <= static_cast<std::size_t>(frequencies); ++j) {
     std::complex<double> a = 0.0;
@@ -34,6 +39,13 @@ double low_frequency_periodogram(std::span<const double> x, double mean, int fre
     sum += std::norm(a) / static_cast<double>(n);
   }
   return sum / frequencies;
+}
+
+}  // namespace
+
+double low_frequency_periodogram(std::span<const double> x, double mean, int frequencies) {
+  if (frequencies < 1 || x.size() < 4 * static_cast<std::size_t>(frequencies)) return std::numeric_limits<double>::quiet_NaN();
+  return spectral_average(x, mean, frequencies, twiddles(x.size()));
 }
 
 SamplingError sampling_error(std::span<const double> x, int frequencies) {
@@ -50,9 +62,10 @@ SamplingError sampling_error(std::span<const double> x, int frequencies) {
     var += y[i];
   }
   var /= static_cast<double>(n);
+  const std::vector<std::complex<double>> w = twiddles(n);
   SamplingError e;
-  e.mean = std::sqrt(low_frequency_periodogram(x, mean, frequencies) / static_cast<double>(n));
-  const double se_var = std::sqrt(low_frequency_periodogram(y, var, frequencies) / static_cast<double>(n));
+  e.mean = std::sqrt(spectral_average(x, mean, frequencies, w) / static_cast<double>(n));
+  const double se_var = std::sqrt(spectral_average(y, var, frequencies, w) / static_cast<double>(n));
   e.std = var > 0.0 ? se_var / (2.0 * std::sqrt(var)) : 0.0;
   return e;
 }

@@ -27,8 +27,8 @@
 // AR(1)'s asymptotic forms are allowed 1 % more (their finite-n corrections are
 // O(τ_corr/n) ≈ 0.1 %).
 // Measured (scatter over realisations / rms of the predicted standard errors): AR(1) mean
-// 1.023, std 0.994; narrow band mean 0.998, std 1.057 (the estimator's expectation 7 % low in
-// variance, 3.3 % in the standard error, as stated).
+// 1.023, std 0.994; narrow band mean 0.998, std 1.057 (the estimator's expectation 6.4 % low
+// in variance, 3.2 % in the standard error: the flat-spectrum bias stated above).
 #include <gtest/gtest.h>
 
 #include <cmath>
