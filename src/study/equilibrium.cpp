@@ -30,15 +30,16 @@ void at_rest(mbd::SimulationData& d) {
 
 }  // namespace
 
-EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& sim) {
+RestState relax(const io::Scenario& s) {
   if (!s.equilibrium) throw std::invalid_argument("relax_to_equilibrium: the scenario has no equilibrium options");
   const io::EquilibriumOptions& o = *s.equilibrium;
   const mbd::Model& model = s.model;
   const int nb = static_cast<int>(model.bodies.size());
-  EquilibriumReport r;
+  RestState out;
+  EquilibriumReport& r = out.report;
   if (nb == 0) {
     r.converged = true;
-    return r;
+    return out;
   }
   // The calm model: without the wave-driven elements, with the relaxation damping.
   mbd::Model calm = model;
@@ -46,12 +47,8 @@ EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& si
   // relaxation's own clock and the system never settle): the model's masses are those at t = 0.
   calm.mass_schedules.clear();
   calm.elements.clear();
-  std::vector<std::size_t> calm_index(model.elements.size(), model.elements.size());  // model element → calm element
-  for (std::size_t e = 0; e < model.elements.size(); ++e)
-    if (!wave_driven(model.elements[e]->type())) {
-      calm_index[e] = calm.elements.size();
-      calm.elements.push_back(model.elements[e]);
-    }
+  for (const auto& e : model.elements)  // (in order: apply_rest_state matches them by position)
+    if (!wave_driven(e->type())) calm.elements.push_back(e);
   // A load given as a time table is held at its t = 0 value: the statics are those of the
   // run's start, not of the relaxation's own clock (which runs on to max_time).
   for (mbd::ForceElement& fe : calm.forces)
@@ -118,18 +115,25 @@ EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& si
   r.time = relax.time();
 
   // The rest state, and its residual: one more step from rest.
-  mbd::SimulationData rest = relax.data();
-  at_rest(rest);
+  out.data = relax.data();
+  at_rest(out.data);
   {
     mbd::Simulator check(calm, s.options);
-    mbd::SimulationData c = rest;
+    mbd::SimulationData c = out.data;
     check.set_data(c);
     check.step();
     r.acceleration = max_speed(check.state(), rg) / h;
   }
+  return out;
+}
 
+void apply_rest_state(const RestState& rest_state, mbd::Simulator& sim) {
+  const mbd::SimulationData& rest = rest_state.data;
   // The run's simulator: the relaxed poses, lines and rows; its other elements as at t = 0.
   mbd::SimulationData d = sim.data();
+  if (rest.bodies.empty()) return;  // nothing relaxed (no bodies)
+  if (rest.bodies.size() != d.bodies.size() || rest.row_lambda.size() != d.row_lambda.size())
+    throw std::invalid_argument("apply_rest_state: the rest state is of another model (body or constraint row counts differ)");
   d.bodies = rest.bodies;
   d.angular_momentum = rest.angular_momentum;
   d.row_gdot = rest.row_gdot;
@@ -138,23 +142,35 @@ EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& si
   d.step_poses = rest.step_poses;
   // Matched by position, not by name: a simulator's elements are the model's `forces` (the
   // calm model has the same ones), then its `elements`; element e of the model is element
-  // calm_index[e] of the calm model (the same prototype, so the same state layout).
+  // calm_index[e] of the calm model (the same prototype, so the same state layout), the
+  // model's elements without the wave-driven ones, in order.
+  const mbd::Model& model = sim.model();
   const std::size_t nf = model.forces.size();
+  std::vector<std::size_t> calm_index(model.elements.size(), std::size_t(-1));  // model element → calm element
+  for (std::size_t e = 0, c = 0; e < model.elements.size(); ++e)
+    if (!wave_driven(model.elements[e]->type())) calm_index[e] = c++;
   for (std::size_t i = 0; i < d.elements.size(); ++i) {
     mbd::Force* target = d.elements[i];
     const std::string type = target->type();
     if (type != "mooring_line" && type != "hawser" && type != "fender" && type != "spring") continue;
-    const std::size_t k = i < nf ? i : nf + calm_index[i - nf];
-    const mbd::Force* source = rest.elements[k];
-    if (source->type() != type || source->name() != target->name())
-      throw std::logic_error("relax_to_equilibrium: element " + target->name() + " not matched in the relaxation");
+    const std::size_t c = i < nf ? 0 : calm_index[i - nf];
+    const std::size_t k = i < nf ? i : nf + c;
+    const mbd::Force* source = c != std::size_t(-1) && k < rest.elements.size() ? rest.elements[k] : nullptr;
+    if (!source || source->type() != type || source->name() != target->name())
+      throw std::invalid_argument("apply_rest_state: " + type + " '" + target->name() +
+                                  "' is not matched in the rest state (it is of another model)");
     std::vector<double> state;
     source->save_state(state);
     std::span<const double> in(state);
     target->load_state(in);
   }
   sim.set_data(d);
-  return r;
+}
+
+EquilibriumReport relax_to_equilibrium(const io::Scenario& s, mbd::Simulator& sim) {
+  const RestState r = relax(s);
+  apply_rest_state(r, sim);
+  return r.report;
 }
 
 }  // namespace abreast::study
