@@ -191,6 +191,14 @@ with netCDF4.Dataset(sys.argv[1]) as d:
         print(f"  stability over the {th[-1]:g} h transfer: " + ", ".join(cells) +
               f"; IMO criteria {'all pass' if (ok != 0).all() else 'first failure ' + d.stability_first_failure}; "
               f"the run covers {d['stability_run_start_h'][0]:g}..{d['stability_run_end_h'][0]:.3g} h")
+    util = np.asarray(d["rated_utilisation"][:], float)
+    rated = [str(s) for s in d["rated_item"][:]]
+    kinds = [str(s) for s in d["rated_kind"][:]]
+    for kind in ("line", "hawser", "fender"):
+        ks = [i for i in range(len(rated)) if kinds[i] == kind]
+        if ks:
+            i = max(ks, key=lambda i: util[i])
+            print(f"  rated loads, {kind}s: largest utilisation {util[i]:.2f} ({rated[i]}; design load / allowed)")
 PY
 }
 step "reference job: key answers" answers

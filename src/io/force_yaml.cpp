@@ -17,7 +17,7 @@ const std::vector<ForceTypeInfo>& force_types() {
   static const std::vector<ForceTypeInfo> types = {
       {"spring", two_point_keys({"stiffness", "damping", "rest_length", "compliant"}), parse_spring},
       {"hawser", two_point_keys({"curve", "damping", "rest_length", "pretension", "mbl", "fatigue"}), parse_hawser},  // mbl, fatigue: io/scenario_fatigue.hpp
-      {"fender", two_point_keys({"curve", "damping", "normal", "preload"}), parse_fender},
+      {"fender", two_point_keys({"curve", "damping", "normal", "preload", "rated_reaction"}), parse_fender},  // rated_reaction: io/scenario_rated.hpp
       {"constant", {"body", "point", "point_body", "force", "moment"}, parse_constant},
       {"tabulated", {"body", "point", "point_body", "time", "force", "moment"}, parse_tabulated},
       {"linear", {"bodies", "stiffness", "damping"}, parse_linear},
@@ -41,7 +41,16 @@ void parse_force(const YamlReader& y, mbd::Model& model, const YAML::Node& node,
     std::vector<std::string> keys = {"name", "type"};
     keys.insert(keys.end(), t.keys.begin(), t.keys.end());
     y.check_keys(node, ctx, keys);
-    t.parse(ForceYaml{y, model, node, ctx, type, i});
+    const ForceYaml f{y, model, node, ctx, type, i};
+    // Names identify an element in the outputs, the summary and checkpoints: one per element.
+    const std::string name = f.name();
+    bool taken = false;
+    for (const auto& fe : model.forces) taken = taken || fe.name == name;
+    for (const auto& e : model.elements) taken = taken || e->name() == name;
+    if (taken)
+      throw InputError(y.where(node["name"].IsDefined() ? node["name"] : node), "force name '" + name + "' in " + ctx + " is taken",
+                       "unique force names");
+    t.parse(f);
     return;
   }
   std::string names;
