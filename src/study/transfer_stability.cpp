@@ -1,8 +1,12 @@
 // See transfer_stability.hpp.
 #include "study/transfer_stability.hpp"
 
+#include <map>
+#include <mutex>
+
 #include <fmt/format.h>
 
+#include "io/checkpoint.hpp"
 #include "io/stability_case.hpp"
 #include "study/stability_study.hpp"
 
@@ -23,8 +27,21 @@ io::RunStability transfer_stability_table(const io::Scenario& sc, std::vector<st
   io::RunStability out;
   const io::BodyLoading* first = first_with_transfer(sc);
   if (!first) return out;
-  const io::StabilityCase c = io::read_stability_case(first->file);
-  out.table = stability_table(run_stability(c), c);
+  // The table depends on the case file alone: computed once per process for each file content
+  // (a sweep's or a seeds study's runs share it; the key is the path and io::file_digest).
+  static std::mutex mutex;
+  static std::map<std::string, io::StabilityTable> tables;
+  const std::string key = first->file + "\n" + io::file_digest(first->file);
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (const auto it = tables.find(key); it != tables.end()) out.table = it->second;
+  }
+  if (out.table.time.empty()) {
+    const io::StabilityCase c = io::read_stability_case(first->file);
+    out.table = stability_table(run_stability(c), c);
+    const std::lock_guard<std::mutex> lock(mutex);
+    tables.emplace(key, out.table);
+  }
   for (const auto& b : sc.body_loading) {
     if (b.file != first->file) {
       warnings.push_back(fmt::format("body '{}': its loading case {} is not {}, whose transfer the run's stability table "

@@ -13,7 +13,9 @@
 // 0.5 h, 31 heels, the stability hulls of 120 x 40 panels): about 5 s of CPU, nearly all of it
 // clipping the hulls (stability::ClosedHull::immersed); the simulation study runs it on a
 // second thread beside the time stepping (single-threaded), so the run's wall time does not
-// grow on 2 cores (measured in docs/offloading.md).
+// grow on 2 cores (measured in docs/offloading.md). The table is kept per process for each
+// stability case file (path and content digest): the runs of a sweep or of several seeds
+// compute it once.
 // Depends on: io (scenario, stability case and table), study/stability_study.
 #pragma once
 
