@@ -266,7 +266,7 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
                            "sum of element_power_non_conservative = d(kinetic + potential energy)/dt");
     }
     int v_dof = -1, v_mot = -1, v_comp[5] = {-1, -1, -1, -1, -1}, v_px = -1, v_py = -1, v_eta = -1;
-    int v_hi = -1, v_hr = -1, v_ainf = -1, v_kt = -1, v_k = -1;
+    int v_hi = -1, v_hr = -1, v_ainf = -1, v_kt = -1, v_k = -1, v_cs = -1;
     const char* comp_names[5] = {"excitation_force", "radiation_force", "hydrostatic_force", "drift_force", "viscous_force"};
     const char* comp_what[5] = {"first-order wave excitation at the COG, global (force N; moment N m)",
                                 "radiation memory force -mu(t) (the A_inf part is in the mass), global",
@@ -305,6 +305,9 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       v_hi = nc.define_string("influenced_dof", {hd_i});
       v_hr = nc.define_string("radiating_dof", {hd_r});
       v_ainf = var("added_mass_infinite", {hd_r, hd_i}, "kg, kg m, kg m2", "A_inf used in the mass block");
+      if (r.connection_stiffness.size() == r.floating_dofs.size() * r.floating_dofs.size())
+        v_cs = var("connection_stiffness", {hd_r, hd_i}, "N m-1, N rad-1, N m m-1, N m rad-1",
+                   "C_ext: the connections linearised at the static equilibrium, -df_i/dq_j (study/linearise.hpp)");
     }
     if (kernels) {
       v_kt = var("kernel_time", {kt}, "s", "time of the retardation kernel samples");
@@ -463,6 +466,7 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
       for (int j = 0; j < rep->n_dofs; ++j)
         for (int i = 0; i < rep->n_dofs; ++i) a.push_back(rep->added_mass_infinite(i, j));
       nc.put(v_ainf, a);
+      if (v_cs >= 0) nc.put(v_cs, r.connection_stiffness);
     }
     if (kernels) {
       std::vector<double> tk, kv;

@@ -70,6 +70,10 @@ struct SimulationRecord {
   /// Set-up of the floating bodies (kernels, A∞, fit) for the file; null without water.
   std::shared_ptr<const timedomain::FloatingReport> floating_report;
   std::vector<std::string> floating_dofs;  ///< BODY__Surge … of the floating bodies (report matrices)
+  /// The connections' linearised stiffness at the static equilibrium (study/linearise.hpp),
+  /// (radiating_dof j, influenced_dof i) over floating_dofs, row-major in j; empty: none (no
+  /// equilibrium, or a resumed run). Written as `connection_stiffness`.
+  std::vector<double> connection_stiffness;
 
   // Mooring lines (file header), found in the model by the constructor.
   std::vector<std::string> lines;

@@ -139,6 +139,17 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
       s.warnings.push_back(fmt::format("the equilibrium had not settled after max_time = {} s in all (body speed {:.3g} m/s, "
                                        "tolerance {} m/s): the run starts from a state not at rest",
                                        sc.equilibrium->max_time, eq.speed, sc.equilibrium->tolerance));
+    // The connections linearised at rest (study/linearise.hpp), on the floating DOFs of the record.
+    if (sc.floating) {
+      result.connection_stiffness = connection_stiffness(sc, *sim);
+      const ConnectionStiffness& cs = *result.connection_stiffness;
+      const auto& fb = sc.floating->bodies;
+      for (const auto& bj : fb)
+        for (int kj = 0; kj < 6; ++kj)
+          for (const auto& bi : fb)
+            for (int ki = 0; ki < 6; ++ki)
+              result.record.connection_stiffness.push_back(cs.stiffness(6 * bi.database_body + ki, 6 * bj.database_body + kj));
+    }
     // The record at t = 0 takes the relaxed lines' outputs.
     if (sc.mooring)
       for (std::size_t l = 0; l < sc.mooring->lines.size(); ++l) {

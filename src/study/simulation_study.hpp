@@ -16,10 +16,12 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 
 #include "io/scenario_yaml.hpp"
 #include "io/simulation_output.hpp"
+#include "study/linearise.hpp"
 #include "study/progress.hpp"
 #include "study/summary.hpp"
 
@@ -53,6 +55,9 @@ struct SimulationResult {
   Summary summary;
   /// Statistics and fatigue of the run (study/run_answers.hpp); also summary.answers_json.
   io::RunAnswers answers;
+  /// The connections linearised at the static equilibrium (study/linearise.hpp): with floating
+  /// bodies and `simulation.equilibrium`, not on a resumed run (also record.connection_stiffness).
+  std::optional<ConnectionStiffness> connection_stiffness;
 };
 
 /// Runs scenario `s` (io::read_scenario). Throws abreast::InputError for a model the

@@ -5,3 +5,6 @@
 # hawser pull against its fender reactions).
 abreast_test(test_offloading unit ${CMAKE_CURRENT_LIST_DIR}/test_offloading_unit.cpp DEPS abreast_mbd abreast_io)
 abreast_test(test_offloading_statics validation ${CMAKE_CURRENT_LIST_DIR}/test_offloading_statics.cpp DEPS abreast_study abreast_io)
+# The reference case in a small regular wave against the coupled frequency-domain RAO with the
+# connections linearised (study/linearise.hpp).
+abreast_test(test_offloading_linearity validation ${CMAKE_CURRENT_LIST_DIR}/test_offloading_linearity.cpp DEPS abreast_study abreast_io)
