@@ -67,7 +67,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   } catch (const std::invalid_argument& e) {
     throw InputError(sc.file, e.what(), "a consistent scenario");
   }
-  SimulationResult result{io::SimulationRecord(sc.model), {}, {}};
+  SimulationResult result{io::SimulationRecord(sc.model), {}, {}, {}};
   Summary& s = result.summary;
   SimulationSummary& m = s.simulation;
   s.study = "simulation";
@@ -141,14 +141,20 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
                                        sc.equilibrium->max_time, eq.speed, sc.equilibrium->tolerance));
     // The connections linearised at rest (study/linearise.hpp), on the floating DOFs of the record.
     if (sc.floating) {
-      result.connection_stiffness = connection_stiffness(sc, *sim);
-      const ConnectionStiffness& cs = *result.connection_stiffness;
-      const auto& fb = sc.floating->bodies;
-      for (const auto& bj : fb)
-        for (int kj = 0; kj < 6; ++kj)
-          for (const auto& bi : fb)
-            for (int ki = 0; ki < 6; ++ki)
-              result.record.connection_stiffness.push_back(cs.stiffness(6 * bi.database_body + ki, 6 * bj.database_body + kj));
+      try {
+        result.connection_stiffness = connection_stiffness(sc, *sim);
+      } catch (const std::exception& e) {
+        s.warnings.push_back(std::string("the connections' stiffness at rest is not written: ") + e.what());
+      }
+      if (result.connection_stiffness) {
+        const ConnectionStiffness& cs = *result.connection_stiffness;
+        const auto& fb = sc.floating->bodies;
+        for (const auto& bj : fb)
+          for (int kj = 0; kj < 6; ++kj)
+            for (const auto& bi : fb)
+              for (int ki = 0; ki < 6; ++ki)
+                result.record.connection_stiffness.push_back(cs.stiffness(6 * bi.database_body + ki, 6 * bj.database_body + kj));
+      }
     }
     // The record at t = 0 takes the relaxed lines' outputs.
     if (sc.mooring)
