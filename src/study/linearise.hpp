@@ -42,13 +42,16 @@
 // carry no stiffness; what they add is their weight's geometric stiffness (of order W/ℓ, W the
 // arm's weight, ℓ its arm lengths: ~2e4 N/m per arm against ~1e7 N/m of fenders and hawsers)
 // and their mass (ConnectionStiffness::arm_mass, 124 t on the reference job, 1e-3 of the
-// carrier's 1.22e8 kg) — and applied loads (constant, tabulated), which have no stiffness.
+// carrier's 1.22e8 kg; the carrier's C_ext in sway is 5.3e6 N/m) — and applied loads (constant, tabulated), which have no stiffness.
 // Elements acting on a moving body that is not floating (an arm's body) enter only through
 // their floating bodies' rows and columns.
-// Measured (tests/offloading/test_offloading_linearity.cpp): the fenders' sway stiffness on the
-// carrier equals their curve's slope × 4 within 1e-9; the lines' translational block on the
-// FLNG equals the analytic catenary stiffness (implicit derivative of Jonkman's grounded form plus
-// the transverse H/X term) within 1e-6 of its largest entry.
+// Measured (tests/offloading/test_offloading_linearity.cpp, the reference job at rest): the
+// fenders' sway stiffness on the carrier equals 4 k n_y² (k their curve's slope) within 2.3e-12;
+// the lines' translational block on the FLNG equals the analytic catenary stiffness (implicit
+// derivative of Jonkman's grounded form plus the transverse H/X term) within 7.7e-10 of its
+// largest entry (2.9e5 N/m). With it the coupled RAO matches the time domain in a 0.1 m regular
+// wave within 1.15 % and 0.016 rad (0.6 rad/s; 17 % without C_ext) and 0.59 % (0.8 rad/s).
+// The loading arms' W/ℓ above is an order-of-magnitude estimate, not measured.
 // Depends on: io (the scenario), mbd (simulator, force elements), mooring (line, catenary).
 #pragma once
 

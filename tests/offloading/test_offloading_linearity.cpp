@@ -1,6 +1,41 @@
 // The reference job's linearity (issue 14, "Done when" 2): in a small regular wave the ships'
 // motions equal the coupled frequency-domain RAO with the connections linearised as external
-// stiffness, within 3 %. (Header completed below with the measured numbers.)
+// stiffness, within 3 %.
+// Case: examples/offloading/offloading.yaml (coarse database, arms, hawsers, fenders, 8 chains)
+// with a regular wave of a = 0.1 m from 165° instead of the JONSWAP sea, ramp 60 s, 1200 s, the
+// slow-drift element off (hydrodynamics.drift: false: its mean load ∝ a² is second order, not
+// in the RAO, and its onset would ring the slow moored modes, periods of minutes and lightly
+// damped, which a fit over a finite window would take up). The run starts from the static
+// equilibrium (study/equilibrium.hpp) and the study linearises the connections there
+// (study/linearise.hpp: SimulationResult::connection_stiffness).
+// Time domain: each DOF's complex amplitude X_TD by least squares, x(t) ≈ Re{a X e^{−iωt}} + c
+// over 400–1200 s (the COG's displacement and roll, pitch, yaw of the record's `motion`; the
+// database's DOFs are about the COG). Transients: the fit over the last half of that window is
+// printed beside it (within 0.3 % on the judged DOFs).
+// Frequency domain: hydro::solve_motion with M the database's inertia (mass: displaced — the
+// run's bodies take it, timedomain::database_rigid_mass), C the database's hydrostatics, C_ext
+// the linearisation, B_ext the bodies' viscous_damping (linear), F = FK + diffraction at the
+// database's ω (0.6 and 0.8 rad/s are on its grid: no interpolation on either side) and 165°;
+// the radiation A(ω), B(ω) the time domain represents — A∞ − (1/ω)∫K sin ωt dt, ∫K cos ωt dt
+// (as tests/timedomain/test_floating_coupling.cpp) — so that what is compared is the
+// connections; with the database's own A(ω), B(ω) (printed) the coarse database's radiation
+// itself differs from what the kernels represent (docs/offloading.md "Linearity": up to 30 %
+// of the carrier's sway row of A at 0.8 rad/s, Ogilvie's A∞ spread 6.1 across the band).
+// Asserted per ship, per kind (translations, rotations): DOFs at or above kSmall = 5 % of the
+// largest of their kind on that ship within 3 % in amplitude (the issue's tolerance) and 0.03 rad
+// in phase; the others |X_TD − X_FD| ≤ 3 % of that largest. At 0.6 rad/s the connections
+// matter: with C_ext = 0 some judged DOF misses the run by more than 3 % (asserted). The wave
+// is small: the fenders stay in contact, the hawsers taut (asserted over the whole record).
+// Linearisation checked independently: the fenders' sway stiffness on the carrier against
+// 4 k n_y² (k = 1.2e6 N/m, the first slope of their curve, n the FLNG's plane normal at rest),
+// and the lines' translational block on the FLNG against the analytic stiffness of the elastic
+// catenary (the implicit derivative of Jonkman's grounded form, catenary.hpp, plus H/X
+// transversally) at each line's settled geometry.
+// Measured: ω = 0.6: worst 1.15 % (FLNG roll and yaw) / 0.016 rad (carrier yaw); without C_ext
+// 17 % (FLNG roll), 15 % (carrier yaw); against the database's A, B 20 % (carrier sway).
+// ω = 0.8: worst 0.59 % / 0.006 rad; without C_ext 2.8 %; against the database's A, B 185 %
+// (carrier sway, 7 % of its kind), 33 % (FLNG roll). Fenders 2.3e-12, lines 7.7e-10.
+// CPU: about 13 s per frequency (the equilibrium most of it); the 0.6 run is shared by two tests.
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -237,10 +272,8 @@ TEST(OffloadingLinearity, ConnectionStiffnessMatchesFenderSlopeAndAnalyticCatena
   ASSERT_EQ(n_lines, 8);
   EXPECT_EQ(cs.elements.size(), 16u) << "4 hawsers, 4 fenders, 8 lines";
   EXPECT_LE((all - cs.stiffness).cwiseAbs().maxCoeff(), 1e-9 * cs.stiffness.cwiseAbs().maxCoeff());
-  const std::size_t ne = r.force_elements.size();
-  for (const char* name : {"fender1", "fender2", "fender3", "fender4"})
+  for (const char* name : {"fender1", "fender2", "fender3", "fender4"})  // record t = 0: the rest state
     ASSERT_LT(r.element_force[element_of(r, name)], 5.4e5) << name << " on the curve's first segment at rest";
-  (void)ne;
   const double k_fender = 5.4e5 / 0.45;
   const std::size_t fi = static_cast<std::size_t>(flng);
   const double ny = abreast::mbd::Quat(r.orientation[4 * fi], r.orientation[4 * fi + 1], r.orientation[4 * fi + 2],
