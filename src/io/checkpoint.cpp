@@ -76,6 +76,7 @@ void write_checkpoint(const std::filesystem::path& path, const Checkpoint& c, co
     doubles("statistic", values);
     strings("run_warning", c.warnings);
     for (const RecordSeries& s : record_series()) doubles(std::string("record_") + s.name, record.*s.values);
+    doubles("record_connection_stiffness", record.connection_stiffness);
   });
 }
 
@@ -118,6 +119,7 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, SimulationRecord& 
     for (std::size_t i = 0; i < names.size(); ++i) c.statistics.emplace_back(names[i], values[i]);
     c.warnings = strings("run_warning");
     for (const RecordSeries& s : record_series()) record.*s.values = doubles(std::string("record_") + s.name);
+    record.connection_stiffness = doubles("record_connection_stiffness");
     return c;
   } catch (const std::runtime_error& e) {
     if (dynamic_cast<const InputError*>(&e)) throw;

@@ -14,6 +14,7 @@
 //   run_warning (strings)        warnings the run raised so far
 //   record_<series> (doubles)    every series of the record so far (io::record_series()):
 //                                the resumed run writes the whole output file
+//   record_connection_stiffness  the connections linearised at rest (not a series; empty: none)
 // A resumed run (same scenario, same abreast build) continues bit for bit as if it had never
 // stopped: doubles are stored as doubles (NetCDF NC_DOUBLE, no conversion).
 // Depends on: io (netcdf_file, scenario_yaml, simulation_output), core (errors).

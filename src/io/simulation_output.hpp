@@ -72,7 +72,7 @@ struct SimulationRecord {
   std::vector<std::string> floating_dofs;  ///< BODY__Surge … of the floating bodies (report matrices)
   /// The connections' linearised stiffness at the static equilibrium (study/linearise.hpp),
   /// (radiating_dof j, influenced_dof i) over floating_dofs, row-major in j; empty: none (no
-  /// equilibrium, or a resumed run). Written as `connection_stiffness`.
+  /// equilibrium). Written as `connection_stiffness`; a checkpoint keeps it.
   std::vector<double> connection_stiffness;
 
   // Mooring lines (file header), found in the model by the constructor.

@@ -56,7 +56,8 @@ struct SimulationResult {
   /// Statistics and fatigue of the run (study/run_answers.hpp); also summary.answers_json.
   io::RunAnswers answers;
   /// The connections linearised at the static equilibrium (study/linearise.hpp): with floating
-  /// bodies and `simulation.equilibrium`, not on a resumed run (also record.connection_stiffness).
+  /// bodies and `simulation.equilibrium`; not on a resumed run, whose record.connection_stiffness
+  /// (the matrix on the record's floating DOFs) comes from the checkpoint.
   std::optional<ConnectionStiffness> connection_stiffness;
 };
 

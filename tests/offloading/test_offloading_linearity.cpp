@@ -35,7 +35,8 @@
 // 17 % (FLNG roll), 15 % (carrier yaw); against the database's A, B 20 % (carrier sway).
 // ω = 0.8: worst 0.59 % / 0.006 rad; without C_ext 2.8 %; against the database's A, B 185 %
 // (carrier sway, 7 % of its kind), 33 % (FLNG roll). Fenders 2.3e-12, lines 7.7e-10.
-// CPU: about 13 s per frequency (the equilibrium most of it); the 0.6 run is shared by two tests.
+// CPU: about 13 s per frequency (the equilibrium most of it); the 0.6 run also carries the checks
+// of the linearisation (one ctest process per test).
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -232,7 +233,9 @@ void linearity(double omega, bool connections_matter) {
   std::printf("w %.2f: worst %.3g %% / %.3g rad; with C_ext = 0 worst %.3g %%; against the database's A(w), B(w) worst %.3g %%\n",
               omega, 100 * worst, worst_phase, 100 * worst_without, 100 * worst_db);
   // Where the connections matter, without them some judged DOF misses the run by more than the tolerance.
-  if (connections_matter) EXPECT_GT(worst_without, kTolerance);
+  if (connections_matter) {
+    EXPECT_GT(worst_without, kTolerance);
+  }
 }
 
 // ∂(X, Z)/∂(H, V_F) of Jonkman's elastic catenary resting on a frictionless bed (catenary.hpp):
@@ -247,8 +250,8 @@ Eigen::Matrix2d catenary_jacobian(const abreast::mooring::CatenaryLine& c, doubl
   return J;
 }
 
-TEST(OffloadingLinearity, ConnectionStiffnessMatchesFenderSlopeAndAnalyticCatenary) {
-  const CaseRun& run = run_at(0.6);
+// The linearisation at rest against the fenders' slope and the analytic catenary (run at any ω: the rest state is calm).
+void check_connection_stiffness(const CaseRun& run) {
   const abreast::io::Scenario& sc = run.scenario;
   const abreast::study::SimulationResult& res = run.result;
   ASSERT_TRUE(res.connection_stiffness.has_value());
@@ -326,7 +329,11 @@ TEST(OffloadingLinearity, ConnectionStiffnessMatchesFenderSlopeAndAnalyticCatena
   }
 }
 
-TEST(OffloadingLinearity, RegularWaveAt0_6MatchesCoupledRaoWithLinearisedConnections) { linearity(0.6, true); }
+// One ctest process per test: the 0.6 run carries the checks of the linearisation too.
+TEST(OffloadingLinearity, ConnectionStiffnessMatchesFendersAndCatenaryAndRegularWaveAt0_6MatchesCoupledRao) {
+  check_connection_stiffness(run_at(0.6));
+  linearity(0.6, true);
+}
 TEST(OffloadingLinearity, RegularWaveAt0_8MatchesCoupledRaoWithLinearisedConnections) { linearity(0.8, false); }
 
 }  // namespace
