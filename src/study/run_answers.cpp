@@ -84,7 +84,7 @@ io::RunAnswers run_answers(const std::vector<double>& time, const std::vector<An
   for (const AnswerSeries& s : series) {
     if (s.values.size() != time.size()) continue;
     const post::SeriesStatistics st = post::statistics(t, std::span<const double>(s.values).subspan(std::min(i0, s.values.size())));
-    io::AnswerRow row{s.quantity, s.item, s.component, s.unit, {st.mean, st.std, st.min, st.max, st.mpm},
+    io::AnswerRow row{s.quantity, s.item, s.component, s.unit, {st.mean, st.std, st.min, st.max, st.mpm, st.mean_standard_error, st.std_standard_error},
                       st.up_crossings, st.up_crossing_rate};
     a.statistics.push_back(row);
   }
@@ -103,13 +103,34 @@ io::RunAnswers run_answers(const std::vector<double>& time, const std::vector<An
   return a;
 }
 
+std::vector<io::RatedRow> rated_loads(const std::vector<io::RatedSpec>& specs, const std::vector<io::AnswerRow>& statistics) {
+  std::vector<io::RatedRow> out;
+  for (const io::RatedSpec& spec : specs)
+    for (const io::AnswerRow& a : statistics) {
+      if (a.quantity != spec.quantity || a.item != spec.item || !a.component.empty()) continue;
+      io::RatedRow r{spec.quantity, spec.item, spec.kind, spec.basis, spec.rated, spec.allowed};
+      r.max = a.values[3];
+      r.mpm = a.values[4];
+      // NaN-safe: a missing MPM (too few crossings) leaves the maximum.
+      r.design = std::isnan(r.mpm) ? r.max : std::max(r.max, r.mpm);
+      r.utilisation = r.design / r.allowed;
+      r.safety_factor = r.rated / r.design;
+      r.pass = r.utilisation <= 1.0;
+      out.push_back(r);
+      break;
+    }
+  return out;
+}
+
 double answers_start_time(const io::Scenario& sc) {
   if (sc.floating && sc.floating->sea) return sc.floating->sea->ramp;
   return 0.0;
 }
 
 io::RunAnswers run_answers(const io::Scenario& sc, const io::SimulationRecord& r) {
-  return run_answers(r.time, answer_series(sc, r), sc.fatigue, answers_start_time(sc));
+  io::RunAnswers a = run_answers(r.time, answer_series(sc, r), sc.fatigue, answers_start_time(sc));
+  a.rated = rated_loads(sc.rated, a.statistics);
+  return a;
 }
 
 std::string answers_table(const io::RunAnswers& a) {
@@ -118,18 +139,25 @@ std::string answers_table(const io::RunAnswers& a) {
   for (const auto& r : a.statistics) {
     if (r.quantity == "motion" || (r.quantity.rfind("joint_", 0) == 0 && r.component != "magnitude")) continue;
     if (!header) {
-      s += fmt::format("  {:<40} {:>12} {:>12} {:>12} {:>12} {:>12}  unit\n", "quantity", "mean", "std", "min", "max", "mpm");
+      s += fmt::format("  {:<40} {:>12} {:>9} {:>12} {:>9} {:>12} {:>12} {:>12}  unit\n", "quantity", "mean", "± se", "std",
+                       "± se", "min", "max", "mpm");
       header = true;
     }
     const std::string label = r.quantity + " " + r.item + (r.component.empty() || r.component == "magnitude" ? "" : " " + r.component);
-    s += fmt::format("  {:<40} {:>12.4g} {:>12.4g} {:>12.4g} {:>12.4g} {:>12.4g}  {}\n", label, r.values[0], r.values[1],
-                     r.values[2], r.values[3], r.values[4], r.unit);
+    s += fmt::format("  {:<40} {:>12.4g} {:>9.2g} {:>12.4g} {:>9.2g} {:>12.4g} {:>12.4g} {:>12.4g}  {}\n", label, r.values[0],
+                     r.values[5], r.values[1], r.values[6], r.values[2], r.values[3], r.values[4], r.unit);
   }
   if (!a.fatigue.empty()) {
     s += fmt::format("  {:<40} {:>16} {:>8} {:>12} {:>12} {:>12}\n", "fatigue", "T-N curve", "M", "K", "damage", "damage/h");
     for (const auto& f : a.fatigue)
       s += fmt::format("  {:<40} {:>16} {:>8.3g} {:>12.4g} {:>12.4g} {:>12.4g}\n", f.quantity + " " + f.item, f.tn_curve, f.M,
                        f.K, f.damage, f.damage_per_hour);
+  }
+  if (!a.rated.empty()) {
+    s += fmt::format("  {:<40} {:>12} {:>12} {:>12} {:>8} {:>8}\n", "rated load", "rated", "allowed", "design", "util.", "SF");
+    for (const auto& r : a.rated)
+      s += fmt::format("  {:<40} {:>12.4g} {:>12.4g} {:>12.4g} {:>8.3f} {:>8.3g}{}\n", r.quantity + " " + r.item, r.rated,
+                       r.allowed, r.design, r.utilisation, r.safety_factor, r.pass ? "" : "  EXCEEDED");
   }
   return s;
 }
