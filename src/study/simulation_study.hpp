@@ -17,10 +17,12 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "io/scenario_yaml.hpp"
 #include "io/simulation_output.hpp"
+#include "study/linearise.hpp"
 #include "study/progress.hpp"
 #include "study/summary.hpp"
 
@@ -64,6 +66,10 @@ struct SimulationResult {
   /// The stability along the transfer when the bodies have `loading:` with a transfer
   /// (study/transfer_stability.hpp); empty otherwise.
   io::RunStability stability;
+  /// The connections linearised at the static equilibrium (study/linearise.hpp): with floating
+  /// bodies and `simulation.equilibrium`; not on a resumed run, whose record.connection_stiffness
+  /// (the matrix on the record's floating DOFs) comes from the checkpoint.
+  std::optional<ConnectionStiffness> connection_stiffness;
   /// The static equilibrium the run started from (relaxed or given); null without one.
   std::shared_ptr<const RestState> rest_state;
 };
