@@ -81,7 +81,7 @@ abreast_module(waves DEPS abreast_core)
 abreast_module(bem DEPS abreast_mesh abreast_green abreast_waves OpenMP::OpenMP_CXX
   ${LAPACKE_LIBRARY} LAPACK::LAPACK BLAS::BLAS)
 abreast_module(hydro DEPS abreast_bem abreast_waves)
-abreast_module(mbd DEPS abreast_core)
+abreast_module(mbd DEPS abreast_core OpenMP::OpenMP_CXX)
 abreast_module(timedomain DEPS abreast_core abreast_mbd abreast_waves abreast_hydro abreast_stability)
 # Mooring lines (src/mooring, issue 12): ANCF cable elements in the SPOOK step, the catenary.
 abreast_module(mooring DEPS abreast_core abreast_mbd)

@@ -27,3 +27,7 @@ target_link_libraries(bench_timedomain_ships PRIVATE abreast_study abreast_timed
 add_executable(bench_mooring ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_mooring.cpp)
 target_compile_options(bench_mooring PRIVATE ${ABREAST_WARNINGS})
 target_link_libraries(bench_mooring PRIVATE abreast_mooring benchmark::benchmark)
+add_executable(bench_offloading ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_offloading.cpp)
+target_compile_options(bench_offloading PRIVATE ${ABREAST_WARNINGS})
+target_compile_definitions(bench_offloading PRIVATE ABREAST_OFFLOADING_CASE="${CMAKE_CURRENT_SOURCE_DIR}/examples/offloading/offloading.yaml")
+target_link_libraries(bench_offloading PRIVATE abreast_study benchmark::benchmark)

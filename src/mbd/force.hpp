@@ -216,6 +216,11 @@ class Force {
   /// Kinetic energy of masses the element owns (a mooring line's nodes), J; counted in
   /// Simulator::kinetic_energy. Default 0.
   virtual double kinetic_energy() const { return 0.0; }
+  /// True when add_forces adds nothing to f and add_forces and advance read the state given
+  /// and change only the element's own data (a mooring line: its own block step, its fairlead
+  /// through rows). The simulator may then run such elements concurrently with each other
+  /// (OpenMP; Simulator::step). Default false.
+  virtual bool self_contained() const { return false; }
 
  protected:
   Force(const Force&) = default;

@@ -5,6 +5,11 @@
 // gyroscopic term of its rigid inertia explicitly in f (docs/design/THEORY.md §3).
 #include "mbd/simulator.hpp"
 
+#include <chrono>
+#include <exception>
+
+#include <omp.h>
+
 #include "mbd/forces.hpp"
 
 #include <algorithm>
@@ -108,6 +113,7 @@ Simulator::Simulator(Model model, StepOptions options) : model_(std::move(model)
     const ForceState s0(data_.time, pose_k_, data_.bodies);
     for (std::size_t e = 0; e < data_.elements.size(); ++e) data_.elements[e]->setup(s0, options_.time_step);
   }
+  sort_elements();
   f_.setZero(nb == 0 ? 0 : dof_address_.back() + 6);
   impulse_.setZero(f_.size());
   vstar_.setZero(f_.size());
@@ -191,7 +197,36 @@ void Simulator::set_data(const SimulationData& d) {
     rows_[r].kin = d.row_kin[r];
   }
   std::copy(d.step_poses.begin(), d.step_poses.end(), pose_k_.begin());
+  sort_elements();
   apply_mass_schedules();
+}
+
+void Simulator::sort_elements() {
+  serial_elements_.clear();
+  concurrent_elements_.clear();
+  for (std::size_t e = 0; e < data_.elements.size(); ++e)
+    (data_.elements[e]->self_contained() ? concurrent_elements_ : serial_elements_).push_back(static_cast<int>(e));
+}
+
+template <class Fn>
+void Simulator::for_concurrent_elements(const Fn& fn) {
+  const int n = static_cast<int>(concurrent_elements_.size());
+  if (!options_.concurrent_elements || n < 2 || omp_get_max_threads() < 2 || omp_in_parallel()) {
+    for (int e : concurrent_elements_) fn(*data_.elements[static_cast<std::size_t>(e)]);
+    return;
+  }
+  std::exception_ptr error;
+  int failed = n;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    try {
+      fn(*data_.elements[static_cast<std::size_t>(concurrent_elements_[static_cast<std::size_t>(i)])]);
+    } catch (...) {
+#pragma omp critical(abreast_simulator_elements)
+      if (i < failed) failed = i, error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
 }
 
 namespace {
@@ -464,7 +499,10 @@ void Simulator::accumulate_forces() {
   }
   const ForceState s(data_.time, pose_k_, data_.bodies);
   GeneralizedForce f(f_, pose_k_, dof_address_);
-  for (std::size_t e = 0; e < data_.elements.size(); ++e) data_.elements[e]->add_forces(s, f);
+  for (int e : serial_elements_) data_.elements[static_cast<std::size_t>(e)]->add_forces(s, f);
+  // The self-contained elements add nothing to f (Force::self_contained): the mooring lines'
+  // block steps, concurrently.
+  for_concurrent_elements([&](Force& e) { e.add_forces(s, f); });
 }
 
 void Simulator::evaluate_rows(const std::vector<Pose>& poses, const std::vector<Quat>& quats, bool predicted) {
@@ -508,6 +546,15 @@ void Simulator::fill_schur() {
 }
 
 void Simulator::step() {
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point last;
+  if (profile_) last = Clock::now();
+  const auto lap = [&](double StepProfile::*phase) {
+    if (!profile_) return;
+    const Clock::time_point now = Clock::now();
+    profile_->*phase += std::chrono::duration<double>(now - last).count();
+    last = now;
+  };
   const double h = options_.time_step;
   const std::size_t nb = data_.bodies.size();
   update_poses(data_.bodies, pose_k_);
@@ -546,6 +593,7 @@ void Simulator::step() {
     for (std::size_t i = 0; i < g.bodies.size(); ++i)
       vstar_.segment<6>(dof_address_[static_cast<std::size_t>(g.bodies[i])]) = g.v.segment<6>(static_cast<Eigen::Index>(6 * i));
   }
+  lap(&StepProfile::forces);
   vplus_ = vstar_;
   impulse_.setZero();
   if (!rows_.empty()) {
@@ -591,6 +639,7 @@ void Simulator::step() {
       row.b0 = rhs - gv_star;
       b_[row.pos] = row.b0;
     }
+    lap(&StepProfile::rows);
     // Active set of the one-sided rows: solve; release the rows whose multiplier has the
     // wrong sign; when none does, re-activate a released row whose own equation, with the
     // others' multipliers, now asks for a multiplier of the allowed sign (it would be
@@ -603,6 +652,7 @@ void Simulator::step() {
       fill_schur();
       ldlt_.factorize_in_place(S_);
       mu_ = ldlt_.solve(b_);
+      if (pass == 0) lap(&StepProfile::solve);
       bool changed = false;
       for (Row& row : rows_) {
         if (!row.active) continue;
@@ -635,7 +685,9 @@ void Simulator::step() {
     }
     data_.active_set_passes = passes;
     if (!converged) ++data_.active_set_failures;
+    lap(&StepProfile::active_set);
     if (correct && options_.refine_prediction) refine_prediction(h);
+    lap(&StepProfile::refine);
     for (Row& row : rows_) {
       const double mu = row.active ? mu_[row.pos] : 0.0;
       row.lambda = mu / h;
@@ -659,8 +711,11 @@ void Simulator::step() {
   apply_mass_schedules();
   if (data_.elements.size() > 0) {
     const ForceState s = current_state();
-    for (std::size_t e = 0; e < data_.elements.size(); ++e) data_.elements[e]->advance(s, h);
+    for (int e : serial_elements_) data_.elements[static_cast<std::size_t>(e)]->advance(s, h);
+    for_concurrent_elements([&](Force& e) { e.advance(s, h); });
   }
+  lap(&StepProfile::finish);
+  if (profile_) ++profile_->steps;
 }
 
 void Simulator::add_row_velocities(Eigen::VectorXd& v) const {

@@ -46,6 +46,11 @@ struct StepOptions {
   /// not settled after this many solves keeps the last one and counts in
   /// SimulationData::active_set_failures.
   int max_active_set_iterations = 16;
+  /// Run the self-contained force elements (Force::self_contained: the mooring lines) of a
+  /// step concurrently, OpenMP over the elements; the results are bit for bit the serial
+  /// ones. Off by default: on the shared 2-core machine (load average 8) the reference job's
+  /// step took 5.6-7.7 ms with 2 threads against 0.24 ms serial (docs/performance.md).
+  bool concurrent_elements = false;
 };
 
 /// Load that body1 exerts on body2 at the joint point, global frame.
@@ -87,6 +92,19 @@ std::vector<double> save_data(const SimulationData& data);
 /// tag, the counts or an element's state length are not this model's.
 void load_data(std::span<const double> flat, SimulationData& data);
 
+/// Wall time of the phases of Simulator::step, summed over the steps taken while it is attached
+/// (Simulator::set_profile; bench/bench_offloading.cpp). Not attached (the default), a step
+/// reads no clock: one test of a null pointer per phase.
+struct StepProfile {
+  double forces = 0.0;      ///< s: gravity, gyroscopic terms, every element's add_forces, v* = M⁻¹(p + h f)
+  double rows = 0.0;        ///< s: the rows' g and G (evaluate_row), M⁻¹Gᵀ and right-hand sides
+  double solve = 0.0;       ///< s: the first Schur fill, LDLᵀ factorisation and solve
+  double active_set = 0.0;  ///< s: the active-set checks and every further fill/factorise/solve
+  double refine = 0.0;      ///< s: the second prediction of the curvature defect and its solve
+  double finish = 0.0;      ///< s: multipliers to velocities, integration, every element's advance
+  long steps = 0;
+};
+
 class Simulator {
  public:
   /// Validates the model (std::invalid_argument) and sets up every buffer, the KKT
@@ -95,6 +113,8 @@ class Simulator {
 
   /// Advances by one step h. No heap allocation.
   void step();
+  /// Attaches a profile that step() adds its phases' wall times to (nullptr: none).
+  void set_profile(StepProfile* p) { profile_ = p; }
 
   double time() const { return data_.time; }
   double time_step() const { return options_.time_step; }
@@ -207,6 +227,12 @@ class Simulator {
   const Pose& pose_of(const std::vector<Pose>& poses, int b) const;
   const Quat& quat_of(const std::vector<Quat>& quats, int b) const;
   ForceState current_state() const;  // at state_, poses in scratch_poses_
+  void sort_elements();               // serial_elements_, concurrent_elements_ from data_.elements
+  // fn(element) over the self-contained elements, concurrently (OpenMP) when there are two or
+  // more and more than one thread; an exception is rethrown after the loop (the lowest
+  // element's, as the serial order would have thrown first).
+  template <class Fn>
+  void for_concurrent_elements(const Fn& fn);
   void apply_mass_schedules();       // props_, M and Minv of the scheduled groups at data_.time
 
   Model model_;
@@ -220,6 +246,7 @@ class Simulator {
   std::vector<Group> groups_;
   std::vector<JointAnchors> anchors_;
   std::vector<int> dof_address_;     // first entry of body b in f_, vstar_, vplus_
+  std::vector<int> serial_elements_, concurrent_elements_;  // Force::self_contained() false / true
   std::vector<int> joint_first_row_;
   std::vector<Row> rows_;
   std::vector<Contribution> contributions_;
@@ -238,6 +265,7 @@ class Simulator {
   Ldlt ldlt_;
   Pose ground_pose_;
   Quat ground_quat_ = Quat::Identity();
+  StepProfile* profile_ = nullptr;
 };
 
 }  // namespace abreast::mbd

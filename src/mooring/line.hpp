@@ -173,6 +173,8 @@ class MooringLine final : public mbd::Force {
   double conservative_power(const mbd::ForceState& s) const override;
   double non_conservative_power(const mbd::ForceState& s) const override;
   double kinetic_energy() const override;
+  /// The fairlead acts through rows only; the line's step touches its own data.
+  bool self_contained() const override { return true; }
   int row_count() const override { return attached_ ? 3 : 0; }
   mbd::CompliantRow row(int i) const override;
   void evaluate_row(int i, const mbd::ForceState& s, mbd::RowKinematics& row) const override;
