@@ -78,14 +78,12 @@ bool BlockTridiagonalSpd::factorize() {
     if (I > 0) D_[i].noalias() -= E_[i - 1].lazyProduct(E_[i - 1].transpose());
     Eigen::LLT<Eigen::Ref<Block>> llt(D_[i]);  // in place: D_i's lower triangle becomes L_i
     if (llt.info() != Eigen::Success) return false;
-    if (I + 1 < nb_) {
-      // F_i = E_i L_i⁻ᵀ: L_i F_iᵀ = E_iᵀ, row by row of E_i (the vector solves stay inline).
-      for (int r = 0; r < 6; ++r) {
-        Eigen::Matrix<double, 6, 1> f = E_[i].row(r).transpose();
-        D_[i].triangularView<Eigen::Lower>().solveInPlace(f);
-        E_[i].row(r) = f.transpose();
-      }
-    }
+    // L_i⁻¹ (lower triangular, exact zeros above) in place of L_i: the solves become 6 × 6
+    // products, F_i = E_i L_i⁻ᵀ one product.
+    Block inv = Block::Identity();
+    D_[i].triangularView<Eigen::Lower>().solveInPlace(inv);
+    D_[i] = inv;
+    if (I + 1 < nb_) E_[i] = (E_[i] * D_[i].transpose()).eval();
   }
   return true;
 }
@@ -94,19 +92,21 @@ void BlockTridiagonalSpd::solve(double* b, int nrhs) const {
   using V = Eigen::Matrix<double, 6, 1>;
   for (int k = 0; k < nrhs; ++k) {
     double* x = b + static_cast<std::ptrdiff_t>(k) * n_;
-    // L y = b: L_i y_i = b_i − F_{i−1} y_{i−1}.
+    // L y = b: y_i = L_i⁻¹ (b_i − F_{i−1} y_{i−1}).
     for (int I = 0; I < nb_; ++I) {
       const auto i = static_cast<std::size_t>(I);
       Eigen::Map<V> xi(x + 6 * I);
-      if (I > 0) xi.noalias() -= E_[i - 1] * Eigen::Map<const V>(x + 6 * (I - 1));
-      D_[i].triangularView<Eigen::Lower>().solveInPlace(xi);
+      V t = xi;
+      if (I > 0) t.noalias() -= E_[i - 1] * Eigen::Map<const V>(x + 6 * (I - 1));
+      xi.noalias() = D_[i] * t;
     }
-    // Lᵀ x = y: L_iᵀ x_i = y_i − F_iᵀ x_{i+1}.
+    // Lᵀ x = y: x_i = L_i⁻ᵀ (y_i − F_iᵀ x_{i+1}).
     for (int I = nb_ - 1; I >= 0; --I) {
       const auto i = static_cast<std::size_t>(I);
       Eigen::Map<V> xi(x + 6 * I);
-      if (I + 1 < nb_) xi.noalias() -= E_[i].transpose() * Eigen::Map<const V>(x + 6 * (I + 1));
-      D_[i].triangularView<Eigen::Lower>().transpose().solveInPlace(xi);
+      V t = xi;
+      if (I + 1 < nb_) t.noalias() -= E_[i].transpose() * Eigen::Map<const V>(x + 6 * (I + 1));
+      xi.noalias() = D_[i].transpose() * t;
     }
   }
 }

@@ -7,6 +7,10 @@
 // then L y = b and Lᵀ x = y block by block. About 1,000 flops per node, all inline: the whole
 // step of 8 lines × 20 elements took 175 µs with LAPACK's banded dpbtrf/dpbtrs (whose cost at
 // half bandwidth 11 is the calls of its level-2 BLAS) and 135 µs with this (2026-12-24).
+// L_i⁻¹ is kept instead of L_i (formed once per factorisation, 6 triangular solves, which also
+// give F_i = E_i L_i⁻ᵀ as one product), so each of the solves' 2 × nb block steps is two 6 × 6
+// matrix-vector products instead of a product and a triangular solve (2026-12-25, the reference
+// job: docs/performance.md).
 // Storage is sized once; assembly, factorisation and solves allocate nothing.
 #pragma once
 
@@ -48,7 +52,7 @@ class BlockTridiagonalSpd {
 
  private:
   int n_ = 0, nb_ = 0;
-  std::vector<Block> D_, E_;  // D_: then L_i (lower); E_: then F_i
+  std::vector<Block> D_, E_;  // D_: then L_i⁻¹ (lower, zeros above); E_: then F_i
 };
 
 }  // namespace abreast::mooring
