@@ -12,6 +12,9 @@
 // constant compiled model: evaluated after every step (and at set-up and set_data) at the
 // data's time, they rebuild the mass block they touch — a function of time alone, so a
 // checkpoint needs nothing more; without one the step's arithmetic is unchanged.
+// Elements that are self-contained (Force::self_contained: the mooring lines) may run as an
+// OpenMP loop (StepOptions::concurrent_elements, off by default), bit for bit the serial run;
+// a StepProfile attached (set_profile) gets the step's phases' wall times (benchmarks).
 #pragma once
 
 #include <memory>
@@ -49,7 +52,7 @@ struct StepOptions {
   /// Run the self-contained force elements (Force::self_contained: the mooring lines) of a
   /// step concurrently, OpenMP over the elements; the results are bit for bit the serial
   /// ones. Off by default: on the shared 2-core machine (load average 8) the reference job's
-  /// step took 5.6-7.7 ms with 2 threads against 0.24 ms serial (docs/performance.md).
+  /// step took 5.6-7.7 ms (wall) with 2 threads against 0.61 ms serial (docs/performance.md).
   bool concurrent_elements = false;
 };
 
