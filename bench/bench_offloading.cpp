@@ -12,7 +12,8 @@
 // its default tolerance); a third argument 1: the lines concurrently (StepOptions::
 // concurrent_elements, OpenMP: set OMP_NUM_THREADS=2). Counter x_real_time = simulated s per
 // CPU second (Google Benchmark's rate counters divide by CPU time: with the machine shared,
-// wall time is not the step's cost; with two threads it counts both).
+// wall time is not the step's cost). Google Benchmark's CPU time is the main thread's: for the
+// concurrent lines read the wall time (Time), not x_real_time.
 // BM_Breakdown/<radiation>/<h in ms>: the same steps with every force element wrapped in a
 // timer (Timed below: add_forces, row_step_terms, evaluate_row, set_row_multiplier, advance)
 // and the simulator's phases timed (mbd::StepProfile: without one attached a step reads no
