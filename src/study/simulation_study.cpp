@@ -69,7 +69,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
   } catch (const std::invalid_argument& e) {
     throw InputError(sc.file, e.what(), "a consistent scenario");
   }
-  SimulationResult result{io::SimulationRecord(sc.model), {}, {}, {}, {}};
+  SimulationResult result{io::SimulationRecord(sc.model), {}, {}, {}, {}, {}};
   // The stability along the transfer (bodies with `loading:`) does not depend on the run: on a
   // thread of its own beside the single-threaded stepping (study/transfer_stability.hpp).
   std::vector<std::string> stability_warnings;

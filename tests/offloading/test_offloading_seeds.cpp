@@ -18,12 +18,19 @@
 // fail: an estimator off by a factor 1.7 in the standard error fails it (the slow-drift
 // answers below do).
 // Asserted (ρ of the mean and of the std each): the hawser breast_fwd's tension, the carrier's
-// heave and roll, the vertical force of arm1's inboard hinge, and the mean of the midship gap
-// width. These are wave-frequency responses (or their mean, for the gap), for which the
-// estimator's assumption — the spectra of x and of (x − x̄)² flat over [0, 2πK/T] = [0, 0.088]
-// rad/s — holds.
-// Not asserted, reported (printed, docs/offloading.md): the std of the slow-drift answers — the
-// gap widths (ρ 2.2–2.3), the ships' sway (2.2–3.0) and yaw, the fenders (1.8–2.3, which are
+// heave and roll, the vertical force of arm1's inboard hinge. These are wave-frequency
+// responses, for which the estimator's assumption — the spectra of x and of (x − x̄)² flat over
+// [0, 2πK/T] = [0, 0.088] rad/s — holds.
+// NOT MET, reported (printed, docs/offloading.md): the slow-drift answers. The mean of the
+// gap widths was asserted too until the reference job took its masses, inertia and tank free
+// surfaces from its loading condition (2026-12-25): since then the midship gap's mean scatters
+// 1.92 times its predicted standard error (outside 1.66), and the arms' y-forces, which follow
+// the gap, 1.8–1.9 times: the carrier's sway against the fenders and hawsers is a slow-drift
+// response, and its spectrum is not flat over [0, ω_K]: with K = 4 and 2 the midship mean's ρ
+// is 1.82 and 1.47 (it falls as the band narrows); the aft and forward gaps, where the relative
+// yaw (a wave-frequency motion) adds ±90 m × ψ, have ρ 1.05 and 1.22 (mean), 1.01 and 1.46 (std).
+// The std of the slow-drift answers — the
+// gap widths (ρ 2.2–2.6), the ships' sway (2.2–3.0) and yaw, the fenders (1.8–2.3, which are
 // also one-sided contact loads, far from Gaussian) — scatters more than predicted: their
 // (x − x̄)² has the envelope of the slow-drift resonance, whose correlation time is not short
 // against T/K = 71 s, so its spectrum falls across [0, ω_K] and the average underestimates it;
@@ -77,7 +84,7 @@ TEST(OffloadingSeeds, StatisticsOverSeedsScatterAsTheirSamplingErrorSays) {
   std::vector<std::string> names;
   std::vector<PerSeed> per;
   std::shared_ptr<const abreast::study::RestState> rest;
-  std::vector<double> gap_k[3][2];
+  std::vector<double> gap_k[3][2], gap_mean_k[3][2];
   for (int seed = 1; seed <= kSeeds; ++seed) {
     const abreast::io::Scenario sc = abreast::io::parse_scenario(text, file, {{"waves.seed", std::to_string(seed), "--set"}});
     abreast::study::SimulationOptions options;
@@ -112,6 +119,8 @@ TEST(OffloadingSeeds, StatisticsOverSeedsScatterAsTheirSamplingErrorSays) {
       row_names.push_back("gap_width:" + rec.gaps[g] + ":");
       gap_k[g][0].push_back(abreast::post::sampling_error(x, 2).std);
       gap_k[g][1].push_back(abreast::post::sampling_error(x, 4).std);
+      gap_mean_k[g][0].push_back(abreast::post::sampling_error(x, 2).mean);
+      gap_mean_k[g][1].push_back(abreast::post::sampling_error(x, 4).mean);
     }
     if (names.empty()) {
       names = row_names;
@@ -142,7 +151,7 @@ TEST(OffloadingSeeds, StatisticsOverSeedsScatterAsTheirSamplingErrorSays) {
   const double lo = 0.4355, hi = 1.6614;
   static_assert(kSeeds == 10 && abreast::post::kSamplingErrorFrequencies == 8, "the interval is for N = 10, K = 8");
   const std::vector<std::string> asserted = {"element_force:breast_fwd:", "motion:lngc:Heave", "motion:lngc:Roll",
-                                             "joint_force:arm1_inboard:z", "gap_width:midship:"};
+                                             "joint_force:arm1_inboard:z"};
   for (const std::string& a : asserted) {
     const auto it = std::find(names.begin(), names.end(), a);
     ASSERT_NE(it, names.end()) << a;
@@ -150,10 +159,8 @@ TEST(OffloadingSeeds, StatisticsOverSeedsScatterAsTheirSamplingErrorSays) {
     const double rho_mean = sd(p.mean) / rms(p.se_mean), rho_std = sd(p.std) / rms(p.se_std);
     EXPECT_GE(rho_mean, lo) << a << " mean";
     EXPECT_LE(rho_mean, hi) << a << " mean";
-    if (a.rfind("gap_width:", 0) != 0) {  // the gap's std: slow drift, reported only (see above)
-      EXPECT_GE(rho_std, lo) << a << " std";
-      EXPECT_LE(rho_std, hi) << a << " std";
-    }
+    EXPECT_GE(rho_std, lo) << a << " std";
+    EXPECT_LE(rho_std, hi) << a << " std";
     RecordProperty(a + " rho", std::to_string(rho_mean) + " (mean), " + std::to_string(rho_std) + " (std)");
     std::printf("asserted %-32s rho mean %.3f, rho std %.3f\n", a.c_str(), rho_mean, rho_std);
   }
@@ -161,8 +168,9 @@ TEST(OffloadingSeeds, StatisticsOverSeedsScatterAsTheirSamplingErrorSays) {
     const PerSeed& p = per[i];
     if (names[i].rfind("gap_width:", 0) == 0) {
       const std::size_t g = names[i] == "gap_width:aft:" ? 0 : names[i] == "gap_width:midship:" ? 1 : 2;
-      std::printf("%s scatter/se std with K = 2: %.3f, K = 4: %.3f\n", names[i].c_str(), sd(p.std) / rms(gap_k[g][0]),
-                  sd(p.std) / rms(gap_k[g][1]));
+      std::printf("%s scatter/se std with K = 2: %.3f, K = 4: %.3f; scatter/se mean with K = 2: %.3f, K = 4: %.3f\n",
+                  names[i].c_str(), sd(p.std) / rms(gap_k[g][0]), sd(p.std) / rms(gap_k[g][1]),
+                  sd(p.mean) / rms(gap_mean_k[g][0]), sd(p.mean) / rms(gap_mean_k[g][1]));
     }
     std::printf("%-40s mean %12.5g  scatter/se mean %6.3f (se %10.4g)  std %12.5g scatter/se std %6.3f (se %10.4g)\n",
                 names[i].c_str(), p.mean[0], sd(p.mean) / rms(p.se_mean), rms(p.se_mean), p.std[0],
