@@ -125,6 +125,24 @@ void write_or_fail(const std::filesystem::path& path, const std::function<void(c
   }
 }
 
+// The ship names, the GZ heels (rad and degrees) and the criteria's names, units and limit
+// types of t into their variables (a stand-alone stability file and a run's file alike).
+struct AxisVars {
+  int ship, heel, heel_deg, criterion, unit, kind;
+};
+void put_axes(NetcdfFile& f, const AxisVars& v, const StabilityTable& t) {
+  f.put(v.ship, t.ships);
+  f.put(v.heel, t.heels);
+  std::vector<double> deg;
+  for (double h : t.heels) deg.push_back(h * (180.0 / M_PI));
+  f.put(v.heel_deg, deg);
+  f.put(v.criterion, t.criteria);
+  f.put(v.unit, t.criterion_units);
+  std::vector<std::string> kind;
+  for (bool m : t.criterion_maximum) kind.emplace_back(m ? "maximum" : "minimum");
+  f.put(v.kind, kind);
+}
+
 }  // namespace
 
 double StabilityTable::margin(const StabilityBlock& b, std::size_t ship, std::size_t criterion) const {
@@ -179,16 +197,7 @@ void write_stability_netcdf(const std::filesystem::path& path, const StabilityTa
                     std::string("ship axes x forward, y to port, z up; heel positive starboard down, trim bow down; "
                                 "docs/stability.md"));
 
-    f.put(v_ship, t.ships);
-    f.put(v_heel, t.heels);
-    std::vector<double> deg;
-    for (double h : t.heels) deg.push_back(h * (180.0 / M_PI));
-    f.put(v_heel_deg, deg);
-    f.put(v_crit, t.criteria);
-    f.put(v_unit, t.criterion_units);
-    std::vector<std::string> kind;
-    for (bool m : t.criterion_maximum) kind.emplace_back(m ? "maximum" : "minimum");
-    f.put(v_kind, kind);
+    put_axes(f, {v_ship, v_heel, v_heel_deg, v_crit, v_unit, v_kind}, t);
     put_block(f, ship_vars, t, {&t.ships_block});
     if (v_time >= 0) {
       f.put(v_time, t.time);
@@ -241,16 +250,7 @@ void write_run_stability(NetcdfFile& f, const RunStability& s) {
   f.put_attribute(G, "stability_first_failure_time", t.first_failure_time);
   f.put_attribute(G, "stability_first_failure", t.first_failure);
   f.put(v_time, t.time);
-  f.put(v_ship, t.ships);
-  f.put(v_heel, t.heels);
-  std::vector<double> deg;
-  for (double h : t.heels) deg.push_back(h * (180.0 / M_PI));
-  f.put(v_heel_deg, deg);
-  f.put(v_crit, t.criteria);
-  f.put(v_unit, t.criterion_units);
-  std::vector<std::string> kind;
-  for (bool m : t.criterion_maximum) kind.emplace_back(m ? "maximum" : "minimum");
-  f.put(v_kind, kind);
+  put_axes(f, {v_ship, v_heel, v_heel_deg, v_crit, v_unit, v_kind}, t);
   std::vector<const StabilityBlock*> blocks;
   for (const auto& b : t.transfer) blocks.push_back(&b);
   put_block(f, vars, t, blocks);

@@ -93,6 +93,17 @@ joints:
 
 void write(const std::filesystem::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
+// `abreast simulate scen.yaml` in dir as the single run `single_I.nc` of a heading and seed.
+std::string single_run(const std::filesystem::path& dir, int i, const char* heading, const char* seed) {
+  const std::string single = "single_" + std::to_string(i) + ".nc";
+  EXPECT_EQ(run_abreast(fmt::format("simulate scen.yaml -o {} --quiet --set waves.heading_deg={} --set waves.seed={}",
+                                    single, heading, seed),
+                        dir)
+                .exit_code,
+            0);
+  return single;
+}
+
 std::string message_of(const std::function<void()>& f) {
   try {
     f();
@@ -322,12 +333,7 @@ TEST(Sweep, RunsEqualSingleRunsAndAResumedSweepWritesTheSameTable) {
     EXPECT_EQ(row[1], combos[i][0]);
     EXPECT_EQ(row[2], combos[i][1]);
     EXPECT_EQ(row[3], "completed");
-    const std::string single = "single_" + std::to_string(i) + ".nc";
-    ASSERT_EQ(run_abreast(fmt::format("simulate scen.yaml -o {} --quiet --set waves.heading_deg={} --set waves.seed={}",
-                                      single, combos[i][0], combos[i][1]),
-                          dir.path)
-                  .exit_code,
-              0);
+    const std::string single = single_run(dir.path, i, combos[i][0], combos[i][1]);
     // The run file is the single run, bit for bit, in every series.
     const io::NetcdfReader a(dir.path / "sw" / ("run_" + std::to_string(i) + ".nc")), b(dir.path / single);
     for (const char* v : {"time", "position", "orientation", "velocity", "motion", "excitation_force", "radiation_force",
@@ -414,12 +420,7 @@ TEST(Sweep, RunsOfOneCalmSystemShareTheEquilibriumBitForBit) {
   EXPECT_THAT(r.err, ::testing::Not(HasSubstr("run 1/4: reusing the static equilibrium")));
   const char* combos[4][2] = {{"0", "1"}, {"0", "2"}, {"90", "1"}, {"90", "2"}};
   for (int i = 0; i < 4; ++i) {
-    const std::string single = "single_" + std::to_string(i) + ".nc";
-    ASSERT_EQ(run_abreast(fmt::format("simulate scen.yaml -o {} --quiet --set waves.heading_deg={} --set waves.seed={}",
-                                      single, combos[i][0], combos[i][1]),
-                          dir.path)
-                  .exit_code,
-              0);
+    const std::string single = single_run(dir.path, i, combos[i][0], combos[i][1]);
     const io::NetcdfReader a(dir.path / "sw" / ("run_" + std::to_string(i) + ".nc")), b(dir.path / single);
     // Bit for bit (memcmp: a NaN statistic, an mpm without up-crossings, equals itself).
     for (const char* v : {"time", "position", "orientation", "velocity", "motion", "excitation_force", "radiation_force",
