@@ -138,6 +138,15 @@ struct SimulationResults {
     double mean = 0.0, std = 0.0, min = 0.0, max = 0.0, mpm = 0.0;  ///< mpm = mean + std √(2 ln N)
     long up_crossings = 0;
     double up_crossing_rate = 0.0;  ///< Hz
+    /// Standard errors of mean and std estimated from the record (docs/post_processing.md §2a).
+    double mean_standard_error = 0.0, std_standard_error = 0.0;
+  };
+  /// A line, hawser or fender against its rated load (docs/design/INTERFACES.md "Rated loads").
+  struct Rated {
+    std::string quantity, item, kind, basis;
+    double rated = 0.0, allowed = 0.0, max = 0.0, mpm = 0.0, design = 0.0;  ///< N
+    double utilisation = 0.0, safety_factor = 0.0;
+    bool pass = false;
   };
   struct Fatigue {
     std::string quantity, item, tn_curve;
@@ -146,6 +155,7 @@ struct SimulationResults {
   double answers_start_time = 0.0, answers_end_time = 0.0;  ///< s
   std::vector<Statistic> statistics;
   std::vector<Fatigue> fatigue;
+  std::vector<Rated> rated;
   /// What the run was made from (scenario text, database file, abreast version): the file's
   /// attribute `scenario_identity` (docs/design/INTERFACES.md "Runs of a scenario"); "" writes none.
   std::string scenario_identity;

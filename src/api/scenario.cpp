@@ -208,7 +208,11 @@ void write_simulation(const SimulationResults& r, const std::filesystem::path& p
   attr.answers.end_time = r.answers_end_time;
   for (const auto& a : r.statistics)
     attr.answers.statistics.push_back(
-        {a.quantity, a.item, a.component, a.unit, {a.mean, a.std, a.min, a.max, a.mpm}, a.up_crossings, a.up_crossing_rate});
+        {a.quantity, a.item, a.component, a.unit,
+         {a.mean, a.std, a.min, a.max, a.mpm, a.mean_standard_error, a.std_standard_error}, a.up_crossings, a.up_crossing_rate});
+  for (const auto& q : r.rated)
+    attr.answers.rated.push_back({q.quantity, q.item, q.kind, q.basis, q.rated, q.allowed, q.max, q.mpm, q.design,
+                                  q.utilisation, q.safety_factor, q.pass});
   for (const auto& f : r.fatigue)
     attr.answers.fatigue.push_back({f.quantity, f.item, f.tn_curve, f.mbl, f.M, f.K, f.mean_ratio, f.cycles, f.damage,
                                     f.damage_per_hour});

@@ -104,7 +104,10 @@ SimulationResults run_simulation(const Scenario& scenario, const RunOptions& opt
   out.answers_end_time = r.answers.end_time;
   for (const auto& a : r.answers.statistics)
     out.statistics.push_back({a.quantity, a.item, a.component, a.unit, a.values[0], a.values[1], a.values[2], a.values[3],
-                              a.values[4], a.up_crossings, a.up_crossing_rate});
+                              a.values[4], a.up_crossings, a.up_crossing_rate, a.values[5], a.values[6]});
+  for (const auto& q : r.answers.rated)
+    out.rated.push_back({q.quantity, q.item, q.kind, q.basis, q.rated, q.allowed, q.max, q.mpm, q.design, q.utilisation,
+                         q.safety_factor, q.pass});
   for (const auto& f : r.answers.fatigue)
     out.fatigue.push_back({f.quantity, f.item, f.tn_curve, f.mbl, f.M, f.K, f.mean_ratio, f.cycles, f.damage, f.damage_per_hour});
   out.scenario_file = attr.scenario_file;
