@@ -59,9 +59,12 @@ void parse_force(const YamlReader& y, mbd::Model& model, const YAML::Node& node,
   throw InputError(y.where(node["type"]), "unknown force type '" + type + "' in " + ctx, names);
 }
 
-std::string ForceYaml::name() const {
+std::string force_entry_name(const YamlReader& y, const YAML::Node& node, const std::string& type, std::size_t index) {
+  const std::string ctx = "forces[" + std::to_string(index) + "]";
   return y.optional(node, "name").IsDefined() ? y.required_string(node, "name", ctx) : type + std::to_string(index);
 }
+
+std::string ForceYaml::name() const { return force_entry_name(y, node, type, index); }
 
 int ForceYaml::body(const std::string& key) const {
   const YAML::Node v = y.required(node, key, ctx);

@@ -20,6 +20,11 @@
 
 namespace abreast::io {
 
+/// The name of the entry `node` of `forces:` (forces[index], of type `type`) as the element
+/// gets it: its `name:`, else type + index. (Also what the fatigue and rated-load inputs,
+/// which read the same entries, call it.)
+std::string force_entry_name(const YamlReader& y, const YAML::Node& node, const std::string& type, std::size_t index);
+
 /// One entry of `forces:` being read: the reader, the model parsed so far (bodies known),
 /// the node, its context ("forces[3]") and its type; helpers whose errors name file and line.
 struct ForceYaml {

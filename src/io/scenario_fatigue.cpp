@@ -5,6 +5,7 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "io/force_yaml.hpp"
 
 namespace abreast::io {
 namespace {
@@ -35,25 +36,38 @@ post::TnCurve tn_curve(const YamlReader& y, const YAML::Node& f, const std::stri
 
 }  // namespace
 
+std::map<std::string, double> line_type_mbls(const YamlReader& y) {
+  std::map<std::string, double> out;
+  const YAML::Node lt = y.optional(y.root(), "line_types");
+  if (lt.IsDefined() && lt.IsSequence())
+    for (std::size_t i = 0; i < lt.size(); ++i)
+      out[y.required_string(lt[i], "name", item("line_types", i))] =
+          y.optional_double(lt[i], "mbl", item("line_types", i), std::nan(""));
+  return out;
+}
+
+double hawser_mbl(const YamlReader& y, const YAML::Node& hawser, const std::string& ctx) {
+  const double mbl = y.optional_double(hawser, "mbl", ctx, std::nan(""));
+  if (!std::isnan(mbl) && !(mbl > 0.0))
+    throw InputError(y.where(hawser["mbl"]), "key 'mbl' in " + ctx + " is not positive", "a minimum breaking load > 0 N");
+  return mbl;
+}
+
 std::vector<FatigueSpec> parse_fatigue(const YamlReader& y) {
   std::vector<FatigueSpec> out;
   // Line types: their MBL and curve (default chain_studless).
-  struct TypeFatigue {
-    double mbl = std::nan("");
-    post::TnCurve curve;
-  };
-  std::map<std::string, TypeFatigue> types;
+  const std::map<std::string, double> mbls = line_type_mbls(y);
+  std::map<std::string, post::TnCurve> curves;
   const YAML::Node lt = y.optional(y.root(), "line_types");
   if (lt.IsDefined() && lt.IsSequence())
     for (std::size_t i = 0; i < lt.size(); ++i) {
       const YAML::Node n = lt[i];
       const std::string ctx = item("line_types", i);
-      TypeFatigue t;
-      post::TnCurve::preset("chain_studless", t.curve);
-      t.mbl = y.optional_double(n, "mbl", ctx, std::nan(""));
+      post::TnCurve curve;
+      post::TnCurve::preset("chain_studless", curve);
       const YAML::Node f = y.optional(n, "fatigue");
-      if (f.IsDefined()) t.curve = tn_curve(y, f, ctx);
-      types[y.required_string(n, "name", ctx)] = t;
+      if (f.IsDefined()) curve = tn_curve(y, f, ctx);
+      curves[y.required_string(n, "name", ctx)] = curve;
     }
   const YAML::Node lines = y.optional(y.root(), "lines");
   if (lines.IsDefined() && lines.IsSequence())
@@ -63,9 +77,9 @@ std::vector<FatigueSpec> parse_fatigue(const YamlReader& y) {
       const YAML::Node segs = y.required(n, "segments", ctx);
       if (!segs.IsSequence() || segs.size() == 0) continue;
       const std::string type = y.required_string(segs[segs.size() - 1], "type", item(YamlReader::key_in("segments", ctx), segs.size() - 1));
-      const auto it = types.find(type);
-      if (it == types.end() || std::isnan(it->second.mbl)) continue;
-      out.push_back({"fairlead_tension", y.required_string(n, "name", ctx), it->second.mbl, it->second.curve});
+      const auto it = mbls.find(type);
+      if (it == mbls.end() || std::isnan(it->second)) continue;
+      out.push_back({"fairlead_tension", y.required_string(n, "name", ctx), it->second, curves.at(type)});
     }
   // Hawsers with `fatigue`.
   const YAML::Node forces = y.optional(y.root(), "forces");
@@ -74,15 +88,12 @@ std::vector<FatigueSpec> parse_fatigue(const YamlReader& y) {
       const YAML::Node n = forces[i];
       const std::string ctx = item("forces", i);
       if (!n.IsMap() || y.optional(n, "type").IsDefined() == false || y.to_string(n["type"], ctx) != "hawser") continue;
-      const double mbl = y.optional_double(n, "mbl", ctx, std::nan(""));
-      if (!std::isnan(mbl) && !(mbl > 0.0))
-        throw InputError(y.where(n["mbl"]), "key 'mbl' in " + ctx + " is not positive", "a minimum breaking load > 0 N");
+      const double mbl = hawser_mbl(y, n, ctx);
       const YAML::Node f = y.optional(n, "fatigue");
       if (!f.IsDefined()) continue;
       if (std::isnan(mbl))
         throw InputError(y.where(f), "key 'fatigue' in " + ctx + " without 'mbl'", "the hawser's mbl (N) beside fatigue");
-      const std::string name = y.optional(n, "name").IsDefined() ? y.to_string(n["name"], ctx) : "hawser" + std::to_string(i);  // ForceYaml::name()
-      out.push_back({"element_force", name, mbl, tn_curve(y, f, ctx)});
+      out.push_back({"element_force", force_entry_name(y, n, "hawser", i), mbl, tn_curve(y, f, ctx)});
     }
   return out;
 }

@@ -10,6 +10,7 @@
 // Depends on: io/yaml_util, post/fatigue.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,13 @@ struct FatigueSpec {
   double mbl = 0.0;      ///< N, the reference breaking strength
   post::TnCurve curve;
 };
+
+/// The `mbl` (N) of every entry of `line_types:` by name, NaN where none is given.
+std::map<std::string, double> line_type_mbls(const YamlReader& y);
+
+/// The `mbl` (N) of a hawser entry of `forces:` (context ctx), NaN when none is given.
+/// @throws InputError when it is given and not positive.
+double hawser_mbl(const YamlReader& y, const YAML::Node& hawser, const std::string& ctx);
 
 /// The fatigue inputs of the scenario read by `y`, lines first (in file order), then hawsers.
 std::vector<FatigueSpec> parse_fatigue(const YamlReader& y);

@@ -7,6 +7,8 @@
 #include <fmt/format.h>
 
 #include "core/error.hpp"
+#include "io/force_yaml.hpp"
+#include "io/scenario_fatigue.hpp"
 
 namespace abreast::io {
 namespace {
@@ -32,12 +34,7 @@ std::vector<RatedSpec> parse_rated_loads(const YamlReader& y) {
   }
   std::vector<RatedSpec> out;
   // Lines: the MBL of their anchor and fairlead segments' types.
-  std::map<std::string, double> type_mbl;
-  const YAML::Node lt = y.optional(y.root(), "line_types");
-  if (lt.IsDefined() && lt.IsSequence())
-    for (std::size_t i = 0; i < lt.size(); ++i)
-      type_mbl[y.required_string(lt[i], "name", item("line_types", i))] =
-          y.optional_double(lt[i], "mbl", item("line_types", i), std::nan(""));
+  const std::map<std::string, double> type_mbl = line_type_mbls(y);  // io/scenario_fatigue.hpp
   const std::string line_basis = fmt::format("MBL / {:g} (line_safety_factor; API RP 2SK intact, dynamic: 1.67)", sf);
   const YAML::Node lines = y.optional(y.root(), "lines");
   if (lines.IsDefined() && lines.IsSequence())
@@ -64,12 +61,10 @@ std::vector<RatedSpec> parse_rated_loads(const YamlReader& y) {
       const std::string ctx = item("forces", i);
       if (!n.IsMap() || !y.optional(n, "type").IsDefined()) continue;
       const std::string type = y.to_string(n["type"], ctx);
-      const std::string name = y.optional(n, "name").IsDefined() ? y.to_string(n["name"], ctx) : type + std::to_string(i);  // ForceYaml::name()
+      const std::string name = force_entry_name(y, n, type, i);
       if (type == "hawser") {
-        const double mbl = y.optional_double(n, "mbl", ctx, std::nan(""));
+        const double mbl = hawser_mbl(y, n, ctx);
         if (std::isnan(mbl)) continue;
-        if (!(mbl > 0.0))
-          throw InputError(y.where(n["mbl"]), "key 'mbl' in " + ctx + " is not positive", "a minimum breaking load > 0 N");
         out.push_back({"element_force", name, "hawser", mbl, wll * mbl, hawser_basis});
       } else if (type == "fender") {
         double rated = std::nan("");

@@ -22,13 +22,6 @@ bool is_connection(const std::string& type) {
   return type == "hawser" || type == "fender" || type == "spring" || type == "linear";
 }
 
-// exp([θ]×)
-Mat3 rotation(const Vec3& theta) {
-  const double a = theta.norm();
-  if (a == 0.0) return Mat3::Identity();
-  return Eigen::AngleAxisd(a, theta / a).toRotationMatrix();
-}
-
 // The force a line of equivalent catenary `cat` exerts on its fairlead at x_F, anchor at `anchor`.
 Vec3 catenary_force(const mooring::CatenaryLine& cat, const Vec3& anchor, const Vec3& x_F) {
   const Eigen::Vector2d dh(x_F.x() - anchor.x(), x_F.y() - anchor.y());
@@ -88,7 +81,7 @@ ConnectionStiffness connection_stiffness(const io::Scenario& s, const mbd::Simul
         for (int sgn : {1, -1}) {
           std::vector<mbd::Pose> ps = poses;
           if (k < 3) ps[bj].c[k] += sgn * h;
-          else ps[bj].R = rotation(sgn * h * Vec3::Unit(k - 3)) * poses[bj].R;
+          else ps[bj].R = mbd::quat_exp(sgn * h * Vec3::Unit(k - 3)).toRotationMatrix() * poses[bj].R;  // exp([θ]×)
           (sgn > 0 ? fp : fm) = force_of(add, ps);
         }
         const Eigen::VectorXd df = -(fp - fm) / (2 * h);
