@@ -6,19 +6,30 @@
 // external springs and dampers (tests/timedomain/data), within 1 % in amplitude and 0.02 rad
 // in phase, with the direct convolution and with the state-space memory:
 //  - single barge: against the RAO `abreast solve` wrote (the database's own A(ω), B(ω));
-//  - the coupled two-barge pair (12 DOFs, 0.12 m gap): against the RAO of the same
-//    frequency-domain equation with the radiation coefficients the time domain represents —
-//    A∞ − (1/ω)∫K sin ωt dt and ∫K cos ωt dt (or the state-space fit's K(iω)). Against the
-//    database's RAO the pair is within 1 % except where the BEM's inter-body coupling is not
-//    Kramers–Kronig consistent: Ogilvie's A∞ of the sway–sway coupling drifts from −1.4 to
-//    −0.3 kg over 0.4-10 rad/s, so no single A∞ reproduces A(ω) and barge1's sway at
-//    6 rad/s differs by 4 % (printed, not asserted; docs/theory_timedomain.md §8).
+//  - the coupled two-barge pair (12 DOFs, 0.12 m gap), convolution: against the RAO
+//    `abreast solve` wrote, and against the RAO of the same frequency-domain equation with the
+//    radiation coefficients the kernels represent, A∞ − (1/ω)∫K sin ωt dt and ∫K cos ωt dt
+//    (separates the stepping from the database's consistency);
+//  - the pair, state space: against the RAO of its fit's K(iω) only. Against the database's
+//    RAO it is 4.5 % and 0.099 rad (barge2 roll at 6 rad/s; printed, not asserted): with the
+//    default fit tolerance (1 % L2 per kernel entry, at most 24 states) the sway kernels do not
+//    converge (2.6 %); with state_space_tolerance 0.001 and state_space_max_order 60 the fit's
+//    RAO meets the database's within 0.87 % and 0.017 rad, but its set-up takes 20 s per run.
+// The pair's database here is td_two_barges_resolved.nc, tabulated every 0.1 rad/s (0.05 over
+// the gap modes): the kernels' memory (26 s) needs π/Δω ≥ 26 s; on td_two_barges.nc (0.2 rad/s
+// outside the gap modes, π/Δω = 15.7 s) the convolution misses its database's RAO by 3.2 % and
+// 0.023 rad (tests/timedomain/data/td_two_barges_resolved.yaml says why two files).
 // DOFs whose RAO is below 1 % of the largest of its kind (translations m/m, rotations rad/m)
 // are checked in absolute terms instead (|X − RAO| ≤ 1 % of that largest value).
 // Amplitude 1 mm: the engine's kinematics are exact for large rotations, the hydrodynamic
 // matrices are not, so at 1 cm the products of pitch and yaw shift roll by 0.5 % (measured).
 // Measured (h = 5 ms; docs/theory_timedomain.md §8): single barge worst 0.45 % and 0.004 rad
-// (convolution), 0.6 % and 0.016 rad (state space); the pair against its kernels' RAO 0.1 %.
+// (convolution), 0.6 % and 0.016 rad (state space); the pair with the convolution 0.98 % and
+// 0.0066 rad against the database's RAO (barge2 yaw at 10 rad/s, from A: Ogilvie's A∞ of the
+// yaw coupling drifts by 0.5 kg·m² over 0.4-10 rad/s on a 0.05 rad/s grid, the database's own
+// inconsistency; likely the band's end: solved beyond 14 rad/s, the sway B has a peak of
+// 300 kg/s near 16 rad/s that the power-law tail cannot know), 0.24 % and 0.002 rad against the
+// kernels' RAO; state space 0.23 % and 0.0012 rad against its fit's RAO.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -49,7 +60,9 @@ struct Worst {
   std::string where;
 };
 
-enum class Reference { database, kernels };
+// database: assert against the database's RAO; kernels: against the kernels' RAO (printing the
+// database's); both: assert against both.
+enum class Reference { database, kernels, both };
 
 // The RAO (headings × n) of the frequency-domain equation with the radiation coefficients the
 // time domain represents at ω (file header), for the scenario's floating bodies.
@@ -94,7 +107,7 @@ void compare(const std::string& database, const std::vector<std::string>& bodies
   const int n = d.n_dofs();
   for (const bool against_database : {true, false}) {
     if (!against_database && ref == Reference::database) continue;
-    const bool asserted = against_database == (ref == Reference::database);
+    const bool asserted = ref == Reference::both || against_database == (ref == Reference::database);
     Worst& out = against_database ? worst_database : worst;
     double largest[2] = {0, 0};  // translations, rotations
     const auto rao = [&](int k) { return against_database ? d.rao[w](h, k) : kernels(h, k); };
@@ -131,7 +144,7 @@ void sweep(const std::string& database, const std::vector<std::string>& bodies, 
   for (double w : kOmegas) compare(database, bodies, radiation, w, 45.0, ref, worst, worst_database);
   std::printf("%s, %s: against the database's RAO worst amplitude %.3g %% (%s), phase %.3g rad\n", database.c_str(),
               radiation.c_str(), 100 * worst_database.amplitude, worst_database.where.c_str(), worst_database.phase);
-  if (ref == Reference::kernels)
+  if (ref != Reference::database)
     std::printf("%s, %s: against the kernels' RAO worst amplitude %.3g %% (%s), phase %.3g rad\n", database.c_str(),
                 radiation.c_str(), 100 * worst.amplitude, worst.where.c_str(), worst.phase);
 }
@@ -144,12 +157,12 @@ TEST(FloatingTimeDomain, SingleBargeEqualsFrequencyDomainWithStateSpace) {
   sweep("td_barge.nc", {"barge"}, "state_space", Reference::database);
 }
 
-TEST(FloatingTimeDomain, CoupledBargesEqualFrequencyDomainOfTheirKernelsWithConvolution) {
-  sweep("td_two_barges.nc", {"barge1", "barge2"}, "convolution", Reference::kernels);
+TEST(FloatingTimeDomain, CoupledBargesEqualFrequencyDomainWithConvolution) {
+  sweep("td_two_barges_resolved.nc", {"barge1", "barge2"}, "convolution", Reference::both);
 }
 
 TEST(FloatingTimeDomain, CoupledBargesEqualFrequencyDomainOfTheirKernelsWithStateSpace) {
-  sweep("td_two_barges.nc", {"barge1", "barge2"}, "state_space", Reference::kernels);
+  sweep("td_two_barges_resolved.nc", {"barge1", "barge2"}, "state_space", Reference::kernels);
 }
 
 }  // namespace
