@@ -1,6 +1,7 @@
 // See hydro_forces.hpp.
 #include "timedomain/hydro_forces.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -8,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "timedomain/floating.hpp"
+#include "timedomain/lanes.hpp"
 
 namespace abreast::timedomain {
 namespace {
@@ -18,6 +20,111 @@ template <class V, class P>
 auto step_time_velocity(const V& v, const P& previous) {
   return 1.5 * v - 0.5 * previous;
 }
+
+// ---- the wave sums' kernels (lanes.hpp: AVX2 + FMA when the CPU has them) ----
+
+// (c + is) ← (c + is)(rc + i rs), then, when δ ≠ 0, ← (c + is)(1 − ½δ²ω² + iδω): n phasors.
+__attribute__((always_inline)) inline void rotate_phasors_body(int n, double* c, double* s, const double* rc,
+                                                               const double* rs, const double* omega, double delta) {
+  using lanes::v4d;
+  const double d2 = 0.5 * delta * delta;
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const v4d c0 = lanes::load(c + i), s0 = lanes::load(s + i), a = lanes::load(rc + i), b = lanes::load(rs + i);
+    v4d c1 = c0 * a - s0 * b, s1 = s0 * a + c0 * b;
+    if (delta != 0.0) {
+      const v4d w = lanes::load(omega + i), e = 1.0 - d2 * (w * w), f = delta * w;
+      const v4d c2 = c1 * e - s1 * f;
+      s1 = s1 * e + c1 * f;
+      c1 = c2;
+    }
+    lanes::store(c + i, c1);
+    lanes::store(s + i, s1);
+  }
+  for (; i < n; ++i) {
+    double c1 = c[i] * rc[i] - s[i] * rs[i], s1 = s[i] * rc[i] + c[i] * rs[i];
+    if (delta != 0.0) {
+      const double w = omega[i], e = 1.0 - d2 * (w * w), f = delta * w;
+      const double c2 = c1 * e - s1 * f;
+      s1 = s1 * e + c1 * f;
+      c1 = c2;
+    }
+    c[i] = c1, s[i] = s1;
+  }
+}
+ABREAST_LANES_DISPATCH(rotate_phasors, rotate_phasors_body,
+                       (int n, double* c, double* s, const double* rc, const double* rs, const double* omega,
+                        double delta),
+                       (n, c, s, rc, rs, omega, delta))
+
+// ox = Σ_i wx_i x_i, oy = Σ_i wy_i y_i over nc components, wx_i, wy_i the 4K weights of
+// component i (K lanes of 4 rows, contiguous per component): 2K multiply-adds per
+// component, two components at a time into separate sums (the latency of one chain).
+template <int K>
+__attribute__((always_inline)) inline void two_sums_k(int nc, const double* wx, const double* wy, const double* x,
+                                                      const double* y, double* ox, double* oy) {
+  using lanes::v4d;
+  v4d ax[2][K], ay[2][K];
+  for (int u = 0; u < 2; ++u)
+    for (int k = 0; k < K; ++k) ax[u][k] = ay[u][k] = lanes::broadcast(0.0);
+  int i = 0;
+  for (; i + 2 <= nc; i += 2)
+    for (int u = 0; u < 2; ++u) {
+      const v4d bx = lanes::broadcast(x[i + u]), by = lanes::broadcast(y[i + u]);
+      const double* px = wx + 4 * K * (i + u);
+      const double* py = wy + 4 * K * (i + u);
+      for (int k = 0; k < K; ++k) {
+        ax[u][k] += lanes::load(px + 4 * k) * bx;
+        ay[u][k] += lanes::load(py + 4 * k) * by;
+      }
+    }
+  if (i < nc) {
+    const v4d bx = lanes::broadcast(x[i]), by = lanes::broadcast(y[i]);
+    for (int k = 0; k < K; ++k) {
+      ax[0][k] += lanes::load(wx + 4 * K * i + 4 * k) * bx;
+      ay[0][k] += lanes::load(wy + 4 * K * i + 4 * k) * by;
+    }
+  }
+  for (int k = 0; k < K; ++k) {
+    lanes::store(ox + 4 * k, ax[0][k] + ax[1][k]);
+    lanes::store(oy + 4 * k, ay[0][k] + ay[1][k]);
+  }
+}
+__attribute__((always_inline)) inline void two_sums_body(int K, int nc, const double* wx, const double* wy,
+                                                         const double* x, const double* y, double* ox, double* oy) {
+  switch (K) {
+    case 1: two_sums_k<1>(nc, wx, wy, x, y, ox, oy); break;
+    case 2: two_sums_k<2>(nc, wx, wy, x, y, ox, oy); break;
+    default: two_sums_k<3>(nc, wx, wy, x, y, ox, oy); break;
+  }
+}
+ABREAST_LANES_DISPATCH(two_sums, two_sums_body,
+                       (int K, int nc, const double* wx, const double* wy, const double* x, const double* y,
+                        double* ox, double* oy),
+                       (K, nc, wx, wy, x, y, ox, oy))
+
+// ζ = (ar + i ai)(c + i s) for n components: zr, zi.
+__attribute__((always_inline)) inline void modulate_body(int n, const double* ar, const double* ai, const double* c,
+                                                         const double* s, double* zr, double* zi) {
+  using lanes::v4d;
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    const v4d a = lanes::load(ar + i), b = lanes::load(ai + i), x = lanes::load(c + i), y = lanes::load(s + i);
+    lanes::store(zr + i, a * x - b * y);
+    lanes::store(zi + i, a * y + b * x);
+  }
+  for (; i < n; ++i) zr[i] = ar[i] * c[i] - ai[i] * s[i], zi[i] = ar[i] * s[i] + ai[i] * c[i];
+}
+ABREAST_LANES_DISPATCH(modulate, modulate_body,
+                       (int n, const double* ar, const double* ai, const double* c, const double* s, double* zr,
+                        double* zi),
+                       (n, ar, ai, c, s, zr, zi))
+
+// The excitation's DOFs in chunks of ≤ 12 rows, K lanes of 4 each (the last chunk padded).
+constexpr int kChunkRows = 12;
+int chunk_rows(int n, int chunk) { return std::min(kChunkRows, n - kChunkRows * chunk); }
+int chunk_lanes(int rows) { return (rows + 3) / 4; }
+int chunks(int n) { return (n + kChunkRows - 1) / kChunkRows; }
 
 }  // namespace
 
@@ -142,7 +249,6 @@ PhasorCache::PhasorCache(const std::vector<double>& omega)
   s_.setZero(n);
   rc_.setZero(n);
   rs_.setZero(n);
-  tmp_.setZero(n);
 }
 
 bool PhasorCache::update(double t) {
@@ -151,15 +257,7 @@ bool PhasorCache::update(double t) {
   const double d = t - t_;
   if (valid_ && h_ > 0 && rotations_ < kResync && std::abs(d - h_) <= kSameStep * h_) {
     // z ← z e^{iωh}, then e^{iωδ} to second order.
-    tmp_ = c_ * rc_ - s_ * rs_;
-    s_ = s_ * rc_ + c_ * rs_;
-    c_ = tmp_;
-    if (const double delta = d - h_; delta != 0.0) {
-      const double d2 = 0.5 * delta * delta;
-      tmp_ = c_ * (1.0 - d2 * omega_.square()) - s_ * (delta * omega_);
-      s_ = s_ * (1.0 - d2 * omega_.square()) + c_ * (delta * omega_);
-      c_ = tmp_;
-    }
+    rotate_phasors(static_cast<int>(omega_.size()), c_.data(), s_.data(), rc_.data(), rs_.data(), omega_.data(), d - h_);
     ++rotations_;
   } else {
     if (valid_ && !(h_ > 0) && d > 0) {  // the first step: its rotation, once
@@ -187,7 +285,16 @@ WaveExcitationForce::WaveExcitationForce(std::string name, std::vector<int> bodi
                                          Eigen::MatrixXcd H, double ramp)
     : TimeLoad(std::move(name), std::move(bodies)), omega_(std::move(omega)), Hre_(H.real().transpose()),
       Him_(H.imag().transpose()), ramp_(ramp), phasors_(omega_) {
-  F_.setZero(Hre_.rows());
+  const int n = static_cast<int>(Hre_.rows()), nc = static_cast<int>(Hre_.cols());
+  F_.setZero(n);
+  for (int k = 0; k < chunks(n); ++k) {
+    const int rows = chunk_rows(n, k), width = 4 * chunk_lanes(rows);
+    for (int i = 0; i < nc; ++i)
+      for (int r = 0; r < width; ++r) {
+        wre_.push_back(r < rows ? Hre_(kChunkRows * k + r, i) : 0.0);
+        wim_.push_back(r < rows ? Him_(kChunkRows * k + r, i) : 0.0);
+      }
+  }
 }
 
 void WaveExcitationForce::validate(int n_bodies) const {
@@ -201,10 +308,19 @@ void WaveExcitationForce::validate(int n_bodies) const {
 
 void WaveExcitationForce::evaluate(double t) const {
   if (!phasors_.update(t) && cached_) return;
-  // Re{H e^{−iωt}} = Hre cos ωt + Him sin ωt.
-  F_.noalias() = Hre_ * phasors_.cos().matrix();
-  F_.noalias() += Him_ * phasors_.sin().matrix();
-  F_ *= ramp_factor(t, ramp_);
+  // Re{H e^{−iωt}} = Hre cos ωt + Him sin ωt, per chunk of DOFs.
+  const int n = static_cast<int>(F_.size());
+  const int nc = static_cast<int>(std::min<std::size_t>(omega_.size(), static_cast<std::size_t>(Hre_.cols())));  // validate(): equal
+  const double r = ramp_factor(t, ramp_);
+  std::size_t offset = 0;
+  for (int k = 0; k < chunks(n); ++k) {
+    const int rows = chunk_rows(n, k), lanes_k = chunk_lanes(rows);
+    double x[kChunkRows], y[kChunkRows];
+    two_sums(lanes_k, nc, wre_.data() + offset, wim_.data() + offset, phasors_.cos().data(), phasors_.sin().data(), x,
+             y);
+    for (int j = 0; j < rows; ++j) F_[kChunkRows * k + j] = r * (x[j] + y[j]);
+    offset += static_cast<std::size_t>(4 * lanes_k) * static_cast<std::size_t>(Hre_.cols());
+  }
   cached_ = true;
 }
 
@@ -384,10 +500,9 @@ void WaveDriftForce::evaluate(double t) const {
   const double r = ramp_factor(t, ramp_);
   for (std::size_t b = 0; b < G_.size(); ++b) {
     const PhasorCache& z = phasors_[static_cast<std::size_t>(phasor_of_[b])];
-    zr_ = Are_[b] * z.cos() - Aim_[b] * z.sin();
-    zi_ = Are_[b] * z.sin() + Aim_[b] * z.cos();
-    X_.noalias() = G_[b] * zr_.matrix();
-    Y_.noalias() = G_[b] * zi_.matrix();
+    const int nc = static_cast<int>(zr_.size());
+    modulate(nc, Are_[b].data(), Aim_[b].data(), z.cos().data(), z.sin().data(), zr_.data(), zi_.data());
+    two_sums(3, nc, G_[b].data(), G_[b].data(), zr_.data(), zi_.data(), X_.data(), Y_.data());  // G: 12 rows per component
     F_.segment<6>(static_cast<Eigen::Index>(6 * b)) =
         r * r * (X_.tail<6>().cwiseProduct(X_.head<6>()) + Y_.tail<6>().cwiseProduct(Y_.head<6>()));
   }

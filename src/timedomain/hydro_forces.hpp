@@ -113,7 +113,7 @@ class PhasorCache {
   void load_state(std::span<const double>& in);
 
  private:
-  Eigen::ArrayXd omega_, c_, s_, rc_, rs_, tmp_;
+  Eigen::ArrayXd omega_, c_, s_, rc_, rs_;
   double t_ = 0.0, h_ = 0.0;
   bool valid_ = false;
   int rotations_ = 0;
@@ -152,6 +152,9 @@ class WaveExcitationForce final : public TimeLoad {
   void evaluate(double t) const override;  // into F_ (cached per t: F_ is the force at phasors_.time())
   std::vector<double> omega_;
   Eigen::MatrixXd Hre_, Him_;  // n × components
+  // The same in lanes (lanes.hpp) for the sum: per chunk of ≤ 12 DOFs, per component its DOFs
+  // padded to a multiple of 4 (hydro_forces.cpp).
+  std::vector<double> wre_, wim_;
   double ramp_;
   mutable PhasorCache phasors_;
   mutable bool cached_ = false;

@@ -1,6 +1,8 @@
 // See state_space.hpp.
 #include "timedomain/state_space.hpp"
 
+#include "timedomain/lanes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -310,12 +312,50 @@ StateSpaceFit fit_state_space(const RetardationKernels& k, const StateSpaceOptio
   return fit;
 }
 
+namespace {
+
+// One step of the modes' lanes (state_space.hpp, StateSpaceMemory's private comment): per
+// group of 4 lanes P ← λ P + CΓ u, u = v(in) per lane, and the output's history Σ Re P.
+__attribute__((always_inline)) inline void step_modes_body(int n, const int* group_begin, const int* in,
+                                                           const double* coef, double* state, const double* v,
+                                                           double* history) {
+  using lanes::v4d;
+  for (int o = 0; o < n; ++o) {
+    v4d acc = lanes::broadcast(0.0);
+    for (int g = group_begin[o]; g < group_begin[o + 1]; ++g) {
+      const double* c = coef + 16 * g;
+      double* p = state + 8 * g;
+      const int* j = in + 4 * g;
+      const v4d u = {v[j[0]], v[j[1]], v[j[2]], v[j[3]]};
+      const v4d alpha = lanes::load(c), beta = lanes::load(c + 4), ga = lanes::load(c + 8), gb = lanes::load(c + 12);
+      const v4d pa = lanes::load(p), pb = lanes::load(p + 4);
+      const v4d na = alpha * pa + beta * pb + ga * u;
+      const v4d nb = alpha * pb - beta * pa + gb * u;
+      lanes::store(p, na);
+      lanes::store(p + 4, nb);
+      acc += na;
+    }
+    history[o] = lanes::sum(acc);
+  }
+}
+ABREAST_LANES_DISPATCH(step_modes, step_modes_body,
+                       (int n, const int* group_begin, const int* in, const double* coef, double* state,
+                        const double* v, double* history),
+                       (n, group_begin, in, coef, state, v, history))
+
+}  // namespace
+
 StateSpaceMemory::StateSpaceMemory(const StateSpaceFit& fit, double dt) : n_(fit.n_dofs), dt_(dt) {
   if (!std::isfinite(dt) || dt <= 0)
     throw std::invalid_argument(fmt::format("timedomain: state-space step dt = {}, expected a finite step > 0 s", dt));
   gain_ = Eigen::MatrixXd::Zero(n_, n_);
   history_ = Eigen::VectorXd::Zero(n_);
-  last_ = Eigen::VectorXd::Zero(n_);
+  // Per output DOF its modes: input, α, β, Re CΓ, Im CΓ.
+  struct Lane {
+    int in;
+    double alpha, beta, ga, gb;
+  };
+  std::vector<std::vector<Lane>> by_output(static_cast<std::size_t>(std::max(n_, 0)));
   for (const auto& e : fit.entries) {
     for (const auto& m : e.modes) {
       const int s = m.beta == 0.0 ? 1 : 2;
@@ -333,57 +373,59 @@ StateSpaceMemory::StateSpaceMemory(const StateSpaceFit& fit, double dt) : n_(fit
       E.block(0, s, s, 1) = b;
       E(s, s + 1) = 1.0 / dt;
       const Eigen::MatrixXd X = (E * dt).exp();
+      const Eigen::MatrixXd Phi = X.topLeftCorner(s, s);
       const Eigen::VectorXd g1 = X.block(0, s + 1, s, 1);
       const Eigen::VectorXd g0 = X.block(0, s, s, 1) - g1;
-      ModeStep q{};
-      q.in = e.col;
-      q.out = e.row;
-      q.p00 = X(0, 0);
-      q.g0a = g0(0);
-      q.g1a = g1(0);
-      q.ca = c(0);
+      gain_(e.row, e.col) += c.dot(g1);
+      // p_{k+1} = Φ p_k + Γ ẋ_{k+1}, Γ = Φ Γ1 + Γ0; scaled by C = c_a − i c_b (header).
+      const Eigen::VectorXd G = Phi * g1 + g0;
+      Lane q{e.col, Phi(0, 0), 0.0, c(0) * G(0), 0.0};
       if (s == 2) {
-        q.p01 = X(0, 1), q.p10 = X(1, 0), q.p11 = X(1, 1);
-        q.g0b = g0(1), q.g1b = g1(1), q.cb = c(1);
+        // Φ = e^{σh}[[cos βh, sin βh], [−sin βh, cos βh]]: its two numbers, averaged over
+        // the exponential's entries (equal to rounding).
+        q.alpha = 0.5 * (Phi(0, 0) + Phi(1, 1));
+        q.beta = 0.5 * (Phi(0, 1) - Phi(1, 0));
+        q.ga = c(0) * G(0) + c(1) * G(1);
+        q.gb = c(0) * G(1) - c(1) * G(0);
       }
-      gain_(q.out, q.in) += q.ca * q.g1a + q.cb * q.g1b;
-      modes_.push_back(q);
+      by_output[static_cast<std::size_t>(e.row)].push_back(q);
+      ++modes_;
     }
   }
+  group_begin_.assign(1, 0);
+  for (const auto& lanes_of : by_output) {
+    const int groups = static_cast<int>((lanes_of.size() + 3) / 4);
+    for (int g = 0; g < groups; ++g) {
+      double block[16] = {};
+      for (int l = 0; l < 4; ++l) {
+        const std::size_t k = static_cast<std::size_t>(4 * g + l);
+        const Lane q = k < lanes_of.size() ? lanes_of[k] : Lane{0, 0.0, 0.0, 0.0, 0.0};  // padding: a zero mode
+        in_.push_back(q.in);
+        block[l] = q.alpha, block[4 + l] = q.beta, block[8 + l] = q.ga, block[12 + l] = q.gb;
+      }
+      coef_.insert(coef_.end(), block, block + 16);
+    }
+    group_begin_.push_back(group_begin_.back() + groups);
+  }
+  state_.assign(2 * coef_.size() / 4, 0.0);
 }
 
 void StateSpaceMemory::push(const Eigen::Ref<const Eigen::VectorXd>& v) {
-  history_.setZero();
-  for (auto& q : modes_) {
-    const double u0 = last_(q.in), u1 = v(q.in);
-    const double za = q.p00 * q.za + q.p01 * q.zb + q.g0a * u0 + q.g1a * u1;
-    const double zb = q.p10 * q.za + q.p11 * q.zb + q.g0b * u0 + q.g1b * u1;
-    q.za = za;
-    q.zb = zb;
-    // The next step's μ without its own velocity: c(Φ z + Γ0 ẋ_now).
-    history_(q.out) += q.ca * (q.p00 * za + q.p01 * zb + q.g0a * u1) + q.cb * (q.p10 * za + q.p11 * zb + q.g0b * u1);
-  }
-  last_ = v;
+  step_modes(n_, group_begin_.data(), in_.data(), coef_.data(), state_.data(), v.data(), history_.data());
 }
 
 void StateSpaceMemory::reset() {
-  for (auto& q : modes_) q.za = q.zb = 0.0;
-  last_.setZero();
+  std::fill(state_.begin(), state_.end(), 0.0);
   history_.setZero();
 }
 
 void StateSpaceMemory::save_state(std::vector<double>& out) const {
-  for (const auto& q : modes_) out.insert(out.end(), {q.za, q.zb});
-  out.insert(out.end(), last_.data(), last_.data() + n_);
+  out.insert(out.end(), state_.begin(), state_.end());
   out.insert(out.end(), history_.data(), history_.data() + n_);
 }
 
 void StateSpaceMemory::load_state(std::span<const double>& in) {
-  for (auto& q : modes_) {
-    take_memory_state(in, &q.za, 1);
-    take_memory_state(in, &q.zb, 1);
-  }
-  take_memory_state(in, last_.data(), static_cast<std::size_t>(n_));
+  take_memory_state(in, state_.data(), state_.size());
   take_memory_state(in, history_.data(), static_cast<std::size_t>(n_));
 }
 

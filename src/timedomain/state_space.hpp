@@ -24,6 +24,9 @@
 //   Γ1 = ∫₀ʰ e^{A(h−s)} b s/h ds,
 // from one matrix exponential of the augmented [[A, b, 0], [0, 0, 1/h], [0, 0, 0]]h per mode
 // at set-up; μ_{k+1} = history + D ẋ_{k+1} with D_ij = Σ c Γ1. No allocation per step.
+// The step carries p_k = Φ z_k + Γ0 ẋ_k instead of z_k (p_{k+1} = Φ p_k + (ΦΓ1 + Γ0) ẋ_{k+1},
+// history = c p), scaled per mode to output Re P (StateSpaceMemory below), in AVX2 lanes of
+// 4 modes (lanes.hpp): the same transfer function, 6 multiply-adds per mode and step.
 // Measured (tests/timedomain/test_memory.cpp, test_kernels_bem.cpp; theory_timedomain.md §6):
 // analytic two-mode kernel 4 states per entry, fit error 4.5e-4, harmonic force within 0.21 %,
 // 0.05 % RMS from the direct convolution for a broadband velocity; hemisphere BEM kernels
@@ -110,23 +113,24 @@ class StateSpaceMemory final : public RadiationMemory {
   const Eigen::VectorXd& history() const override { return history_; }
   void push(const Eigen::Ref<const Eigen::VectorXd>& velocity) override;
   void reset() override;
-  /// Per mode its two states, then the last committed velocity and the history force.
+  /// Per mode lane its two states p (below), then the history force.
   void save_state(std::vector<double>& out) const override;
   void load_state(std::span<const double>& in) override;
-  int states() const { return 2 * static_cast<int>(modes_.size()); }  ///< stored states (a real mode uses 1 of its 2)
+  int states() const { return 2 * modes_; }  ///< stored states (a real mode uses 1 of its 2)
 
  private:
-  struct ModeStep {
-    int in, out;
-    double p00, p01, p10, p11;  // Φ
-    double g0a, g0b, g1a, g1b;  // Γ0, Γ1
-    double ca, cb;              // c
-    double za, zb;              // state
-  };
+  // Per mode, in the state p_k = Φ z_k + Γ0 ẋ_k (the part of z_{k+1} known at step k) scaled
+  // so that its output is p_a: as a complex number P = C(p_a + i p_b), C = c_a − i c_b,
+  //   P_{k+1} = λ P_k + C(Φ Γ1 + Γ0) ẋ_{k+1},  λ = α − iβ (Φ = [[α, β], [−β, α]]),
+  // history_{k+1} = Σ Re P_{k+1}: 6 multiply-adds per mode and step. Modes sit in lanes of 4,
+  // grouped by output DOF (each output's lanes padded to a multiple of 4 with zero modes).
   int n_ = 0;
   double dt_ = 0.0;
-  std::vector<ModeStep> modes_;
-  Eigen::VectorXd last_;  // ẋ of the last committed step
+  int modes_ = 0;                 // fitted modes (the lanes without padding)
+  std::vector<int> group_begin_;  // per output DOF its first group of 4 lanes; n_ + 1 entries
+  std::vector<int> in_;           // per lane its input DOF
+  std::vector<double> coef_;      // per group α[4], β[4], Re CΓ[4], Im CΓ[4]
+  std::vector<double> state_;     // per group Re P[4], Im P[4]
   Eigen::MatrixXd gain_;
   Eigen::VectorXd history_;
 };
