@@ -16,7 +16,8 @@
 // runs of 3 h can diverge; the counter final_abs_heave_m is NaN when one did).
 // The element benchmarks time what the step is made of, one at a time: the excitation sum,
 // the slow drift, the memory's force() + push(), and the bare SPOOK step (the same model
-// without waves and radiation memory).
+// without waves and radiation memory). The wave sums and the state-space modes run in AVX2/FMA
+// lanes on CPUs that have them (src/timedomain/lanes.hpp), as on the machine of the numbers.
 // Counters: x_real_time = simulated seconds per wall-clock second; states = the state-space
 // order (report.fit->states); window_steps = the convolution's N. Run with OMP_NUM_THREADS=1
 // (one core); ABREAST_BENCH_CASE=FILE.yaml runs another case of two bodies. Results and how

@@ -17,7 +17,14 @@
 // body_forces and power at the next state). Measured against the direct cos/sin sums over
 // 3 h at dt = 0.05 s: within 2.1e-13 of Σ|H_i| (drift: 7.6e-14 of (Σ a_i √|D_i|)²;
 // tests/timedomain/test_wave_sums.cpp); the direct sums' own rounding of ω t is up to 1.2e-12 there.
-// Depends on: mbd (Force, LinearForce), timedomain (memory), hydro (slow drift), waves.
+// The rotation and both sums run in AVX2/FMA lanes when the CPU has them (timedomain/lanes.hpp;
+// the weights contiguous per component, 2 × 12 multiply-adds per component and sum): on two
+// ships, 200 components, 12 DOFs, the excitation takes 0.40 µs and the drift 0.77 µs per
+// step (0.95 and 1.82 µs with the Eigen products of 2026-12-24; docs/performance.md "Two
+// coupled ships"); a 1 h run with convolution and drift moves as the former code's within
+// 2.9e-14 of each DOF's largest motion. Without AVX2 (the baseline lanes, SSE2 halves) they
+// took 1.27 and 2.09 µs (measured with the check forced off; slower than the former Eigen code).
+// Depends on: mbd (Force, LinearForce), timedomain (memory, lanes), hydro (slow drift), waves.
 #pragma once
 
 #include <complex>

@@ -31,7 +31,11 @@
 // analytic two-mode kernel 4 states per entry, fit error 4.5e-4, harmonic force within 0.21 %,
 // 0.05 % RMS from the direct convolution for a broadband velocity; hemisphere BEM kernels
 // 5-6 states per entry, fitted B within 0.20 % of the BEM's, passivity margin −8.7e-4;
-// 1.05 µs per 12 × 12 step with 572 states (docs/performance.md).
+// 0.32 µs per 12 × 12 step with 572 states (1.05 µs before the p-form and the lanes), 0.50 µs
+// with the two ships' 1080 states (2.0 µs before); a 1 h run of the two ships with state space
+// and drift moves as the former code's within 6.0e-13 of each DOF's largest motion (round-off
+// through a different but equal recursion); without AVX2 (baseline lanes) 2.2 µs for the 1080
+// (docs/performance.md).
 // Depends on: kernels.hpp, convolution.hpp (the RadiationMemory interface), Eigen
 // (unsupported MatrixFunctions for the exponential).
 #pragma once
