@@ -8,6 +8,7 @@
 #include <complex>
 #include <stdexcept>
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 
 namespace abreast::bem {
@@ -195,70 +196,123 @@ void gmres(const CMatrix<double>& a, const FastBlockState& s, const CMatrix<doub
   }
 }
 
-// Flexible block GMRES (O'Leary 1980 block Krylov; Simoncini & Gallopoulos 1996; Saad 2003
-// §6.12 with the flexible variant of §9.4.1): one Krylov space for all m columns together,
-// V_1 S_0 = B (QR), Z_j = M⁻¹V_j, A Z_j = Σ_i V_i H_ij + V_{j+1} H_{j+1,j} (block classical
-// Gram-Schmidt, twice, then QR), Y = argmin ‖E_1 S_0 − H̄ Y‖ (dense QR of the small H̄),
-// X = Z Y. Each iteration costs what one iteration of the column-wise GMRES costs (one
-// product with A and one single solve on m columns) but adds m directions to a shared
-// space: the perturbation (A(ω) − A(ω₀))A(ω₀)⁻¹ is smooth and far from full rank.
-// Returns false on a rank-deficient block (a column dependent on the others: the caller
-// then uses the column-wise gmres) or no convergence; `breakdown` tells which.
-bool block_gmres(const CMatrix<double>& a, const FastBlockState& s, const CMatrix<double>& b,
-                 const Eigen::VectorXd& target, int kmax, CMatrix<double>& x, FastSolveReport& r, bool& breakdown) {
-  const Eigen::Index n = b.rows(), p = b.cols();
+// Orthonormal basis of the columns of w in place (CholQR2: Cholesky QR twice, Yamamoto,
+// Nakatsukasa, Yanagisawa & Fukaya 2015; stable for κ(w) ≲ u^{-1/2}, the products as zgemm),
+// w = Q R. False when a column's Gram-Schmidt norm |R_jj| is ≤ min_pivot × its own norm
+// (numerically dependent on the columns before it); w is then left scaled, not orthonormal.
+bool orthonormalise(CMatrix<double>& w, CMatrix<double>& rfac, double min_pivot) {
+  const Eigen::Index p = w.cols();
+  rfac = CMatrix<double>::Identity(p, p);
+  CMatrix<double> gram(p, p);
+  for (int pass = 0; pass < 2; ++pass) {
+    gemm(1.0, w, true, w, 0.0, gram);
+    const Eigen::VectorXd scale = gram.diagonal().real().cwiseSqrt();
+    Eigen::LLT<CMatrix<double>> chol(gram);
+    if (chol.info() != Eigen::Success) return false;
+    const CMatrix<double> l = chol.matrixL();
+    for (Eigen::Index j = 0; j < p; ++j)
+      if (!(std::abs(l(j, j)) > min_pivot * scale(j))) return false;
+    // w ← w R⁻¹, R = Lᴴ (R⁻¹ explicitly: p × p, triangular; the second pass corrects its round-off).
+    const CMatrix<double> rinv = l.adjoint().triangularView<Eigen::Upper>().solve(CMatrix<double>::Identity(p, p));
+    CMatrix<double> q(w.rows(), p);
+    gemm(1.0, w, false, rinv, 0.0, q);
+    w = std::move(q);
+    rfac = (l.adjoint() * rfac).eval();
+  }
+  return true;
+}
+
+// Orthonormal basis of a Krylov block w (N × p) in place by Householder QR, w = Q R; false
+// when R's smallest diagonal is ≤ kDependentColumn × its largest (a column depends on the others).
+constexpr double kDependentColumn = 1e-12;
+bool orthonormalise_block(CMatrix<double>& w, CMatrix<double>& rfac) {
+  const Eigen::Index n = w.rows(), p = w.cols();
+  Eigen::HouseholderQR<CMatrix<double>> qr(w);
+  rfac = qr.matrixQR().topRows(p).triangularView<Eigen::Upper>();
+  const double scale = rfac.diagonal().cwiseAbs().maxCoeff();
+  if (!(rfac.diagonal().cwiseAbs().minCoeff() > kDependentColumn * scale)) return false;
+  w = qr.householderQ() * CMatrix<double>::Identity(n, p);
+  return true;
+}
+
+// The recycled space drops its oldest solution while a column of A U has a Gram-Schmidt norm
+// below this fraction of its own (x = U R⁻¹ a then loses at most u₆₄/1e-6 ≈ 1e-10 relative).
+constexpr double kDependentRecycled = 1e-6;
+
+// Flexible block GMRES with a recycled space (block FGMRES: O'Leary 1980; Simoncini &
+// Gallopoulos 1996; Saad 2003 §6.12 with the flexible variant of §9.4.1; the recycled space
+// as in GCRO, de Sturler 1999, and GCRO-DR, Parks, de Sturler, Mackey, Johnson & Maiti 2006
+// §2): given C (N × u orthonormal, C = A U for a space U, possibly empty) and r0 ⊥ C, the
+// Arnoldi process on (I − C Cᴴ) A M⁻¹: V_1 S_0 = r0 (QR), Z_j = M⁻¹V_j, A Z_j = C B_j +
+// Σ_i V_i H_ij + V_{j+1} H_{j+1,j} (block classical Gram-Schmidt against [C V], twice,
+// then QR), Y = argmin ‖E_1 S_0 − H̄ Y‖ (dense QR of the small H̄). The correction is
+// x = Z Y − U (B Y) (the caller applies U): its residual r0 − V H̄ Y is the least over
+// span(U) + span(Z). Out: zy = Z Y, azy = (A Z) Y from the products as computed (the
+// residual without a further product with A), by = B Y. Each iteration costs one product with A and
+// one single solve on the p columns and adds p directions to a shared space.
+// Returns false on a rank-deficient first block (a column dependent on the others: the
+// caller then uses the column-wise gmres; `breakdown`) or no convergence.
+bool block_gmres(const CMatrix<double>& a, const FastBlockState& s, const CMatrix<double>& c, const CMatrix<double>& r0,
+                 const Eigen::VectorXd& target, int kmax, CMatrix<double>& zy, CMatrix<double>& azy, CMatrix<double>& by,
+                 FastSolveReport& r, bool& breakdown) {
+  const Eigen::Index n = r0.rows(), p = r0.cols(), u = c.cols();
   breakdown = false;
-  x.setZero(n, p);
-  if (b.colwise().norm().minCoeff() == 0) {
+  zy.setZero(n, p);
+  azy.setZero(n, p);
+  by.setZero(u, p);
+  if (r0.colwise().norm().minCoeff() == 0) {
     breakdown = true;  // a zero right-hand side: the column-wise solver handles it
     return false;
   }
-  CMatrix<double> v(n, (kmax + 1) * p), z(n, kmax * p);
-  CMatrix<double> h = CMatrix<double>::Zero((kmax + 1) * p, kmax * p);
-  // V_1 S_0 = B.
-  auto orthonormalise = [&](CMatrix<double>& w, CMatrix<double>& rfac) -> bool {
-    Eigen::HouseholderQR<CMatrix<double>> qr(w);
-    rfac = qr.matrixQR().topRows(p).triangularView<Eigen::Upper>();
-    const double scale = rfac.diagonal().cwiseAbs().maxCoeff();
-    if (!(rfac.diagonal().cwiseAbs().minCoeff() > 1e-12 * scale)) return false;
-    w = qr.householderQ() * CMatrix<double>::Identity(n, p);
-    return true;
-  };
-  CMatrix<double> w = b, s0;
-  if (!orthonormalise(w, s0)) {
+  // Basis [C V_1 V_2 …], Z and A Z grown as the iterations need them (most solves stop far below kmax).
+  const int initial = std::min(kmax, 8);
+  CMatrix<double> basis(n, u + (initial + 1) * p), z(n, initial * p), az(n, initial * p);
+  CMatrix<double> h = CMatrix<double>::Zero(u + (kmax + 1) * p, kmax * p);
+  basis.leftCols(u) = c;
+  CMatrix<double> w = r0, s0;
+  if (!orthonormalise_block(w, s0)) {
     breakdown = true;
     return false;
   }
-  v.leftCols(p) = w;
+  basis.middleCols(u, p) = w;
   int k = 0;
   CMatrix<double> y;
+  bool converged = false;
   for (; k < kmax;) {
-    const CMatrix<double> zk = apply_preconditioner(s, v.middleCols(k * p, p));
+    if (z.cols() < (k + 1) * p) {
+      const Eigen::Index more = std::min<Eigen::Index>(2 * k, kmax) * p;
+      z.conservativeResize(Eigen::NoChange, more);
+      az.conservativeResize(Eigen::NoChange, more);
+      basis.conservativeResize(Eigen::NoChange, u + more + p);
+    }
+    const CMatrix<double> zk = apply_preconditioner(s, basis.middleCols(u + k * p, p));
     z.middleCols(k * p, p) = zk;
     matmul<double>(a, zk, w);
-    const Eigen::Index used = (k + 1) * p;
+    az.middleCols(k * p, p) = w;
+    const Eigen::Index used = u + (k + 1) * p;
+    CMatrix<double> coef(used, p);
     for (int pass = 0; pass < 2; ++pass) {
-      const CMatrix<double> c = v.leftCols(used).adjoint() * w;
-      w.noalias() -= v.leftCols(used) * c;
-      h.block(0, k * p, used, p) += c;
+      gemm(1.0, basis.leftCols(used), true, w, 0.0, coef);
+      gemm(-1.0, basis.leftCols(used), false, coef, 1.0, w);
+      h.block(0, k * p, used, p) += coef;
     }
     CMatrix<double> hk;
-    const bool full_rank = orthonormalise(w, hk);
+    const bool full_rank = orthonormalise_block(w, hk);
     ++k;
     ++r.iterations;
-    // Least squares on the (k+1)p × kp block Hessenberg matrix.
+    // Least squares on the (k+1)p × kp block Hessenberg matrix (the V rows of h).
     const Eigen::Index rows = (k + 1) * p, cols = k * p;
     if (full_rank) {
-      v.middleCols(k * p, p) = w;
-      h.block(k * p, (k - 1) * p, p, p) = hk;
+      basis.middleCols(u + k * p, p) = w;
+      h.block(u + k * p, (k - 1) * p, p, p) = hk;
     } else {
-      h.block(k * p, (k - 1) * p, p, p).setZero();  // (near-)invariant space: the solution is in it
+      h.block(u + k * p, (k - 1) * p, p, p).setZero();  // (near-)invariant space: the solution is in it
     }
-    Eigen::HouseholderQR<CMatrix<double>> ls(h.topLeftCorner(rows, cols));
+    Eigen::HouseholderQR<CMatrix<double>> ls(h.block(u, 0, rows, cols));
     CMatrix<double> g = CMatrix<double>::Zero(rows, p);
     g.topRows(p) = s0;
     const CMatrix<double> qg = ls.householderQ().adjoint() * g;
-    bool converged = true;
+    converged = true;
     for (Eigen::Index j = 0; j < p; ++j)
       if (qg.col(j).tail(p).norm() > target(j)) converged = false;
     if (converged || !full_rank || k == kmax) {
@@ -266,53 +320,126 @@ bool block_gmres(const CMatrix<double>& a, const FastBlockState& s, const CMatri
       if (converged || !full_rank) break;
     }
   }
-  x = z.leftCols(k * p) * y;
-  return true;
+  gemm(1.0, z.leftCols(k * p), false, y, 0.0, zy);
+  gemm(1.0, az.leftCols(k * p), false, y, 0.0, azy);
+  if (u > 0) gemm(1.0, h.topLeftCorner(u, k * p), false, y, 0.0, by);
+  return converged;
 }
 
-// A x = b from the initial guess x0 (null: 0) by block GMRES on the residual (the
-// column-wise GMRES when the block is rank deficient); true when every column's true
+// The recycled space of reuse at ω: U = span of the last solutions (newest first), C = A U
+// orthonormal (the products A U as one zgemm; U's columns scaled so that A U's have unit norm,
+// then C = (A U) R⁻¹ by CholQR2 and U ← U R⁻¹ implicitly: the caller gets the scaled U and R).
+// The oldest solutions are dropped until no column of A U depends on the others
+// (kDependentRecycled). Empty (u = 0) without previous solutions of b's shape.
+// Zero columns of the solutions (zero right-hand sides) are left out.
+void recycled_space(const CMatrix<double>& a, const FastBlockState& s, const CMatrix<double>& b, CMatrix<double>& u,
+                    CMatrix<double>& c, CMatrix<double>& rfac) {
+  const Eigen::Index n = b.rows(), m = b.cols();
+  std::size_t q = 0;
+  while (q < s.previous.size() && s.previous[q].rows() == n && s.previous[q].cols() == m) ++q;
+  u.resize(n, 0);
+  c.resize(n, 0);
+  rfac.resize(0, 0);
+  if (q == 0) return;
+  CMatrix<double> all(n, Eigen::Index(q) * m);
+  for (std::size_t i = 0; i < q; ++i) all.middleCols(Eigen::Index(i) * m, m) = s.previous[i];
+  CMatrix<double> w;
+  matmul<double>(a, all, w);
+  // Zero columns (a zero right-hand side's solution) left out; kept[i]: columns kept of the
+  // newest i solutions.
+  std::vector<Eigen::Index> kept(q + 1, 0);
+  Eigen::Index used = 0;
+  for (Eigen::Index j = 0; j < w.cols(); ++j) {
+    const double nw = w.col(j).norm();
+    if (nw > 0 && std::isfinite(nw)) {
+      w.col(used) = w.col(j) / nw;
+      all.col(used) = all.col(j) / nw;
+      ++used;
+    }
+    if ((j + 1) % m == 0) kept[std::size_t((j + 1) / m)] = used;
+  }
+  for (; q > 0; --q) {
+    if (kept[q] == 0) break;
+    CMatrix<double> cq = w.leftCols(kept[q]);
+    if (orthonormalise(cq, rfac, kDependentRecycled)) {
+      c = std::move(cq);
+      u = all.leftCols(kept[q]);
+      return;
+    }
+  }
+  rfac.resize(0, 0);
+}
+
+// A x = b by block GMRES in the recycled space of the previous solutions (the column-wise
+// GMRES on the residual when the block is rank deficient); true when every column's true
 // residual ‖b − A x‖₂ ≤ rtol ‖b‖₂.
-bool krylov(const CMatrix<double>& a, const FastBlockState& s, const CMatrix<double>& b, const CMatrix<double>* x0,
-            double rtol, int kmax, CMatrix<double>& x, FastSolveReport& r) {
+bool krylov(const CMatrix<double>& a, const FastBlockState& s, const CMatrix<double>& b, double rtol, int kmax,
+            CMatrix<double>& x, FastSolveReport& r) {
   const Eigen::VectorXd target = rtol * b.colwise().norm().transpose();
-  CMatrix<double> rhs = b;
-  if (x0 != nullptr) {
-    matmul<double>(a, *x0, rhs);
-    rhs = b - rhs;
-    if (rhs.norm() > b.norm()) x0 = nullptr, rhs = b;  // a guess worse than none
+  CMatrix<double> u, c, rfac;
+  recycled_space(a, s, b, u, c, rfac);
+  // The least-squares solution in span(U): x = U R⁻¹ Cᴴ b, residual r0 = b − C Cᴴ b (twice).
+  CMatrix<double> cb = CMatrix<double>::Zero(c.cols(), b.cols()), r0 = b;
+  if (c.cols() > 0) {
+    CMatrix<double> d(c.cols(), b.cols());
+    for (int pass = 0; pass < 2; ++pass) {
+      gemm(1.0, c, true, r0, 0.0, d);
+      gemm(-1.0, c, false, d, 1.0, r0);
+      cb += d;
+    }
   }
   bool breakdown = false;
-  CMatrix<double> e;
-  block_gmres(a, s, rhs, target, kmax, e, r, breakdown);
-  if (breakdown) gmres(a, s, rhs, target, kmax, e, r);
-  x = x0 != nullptr ? CMatrix<double>(*x0 + e) : std::move(e);
-  const double worst = relative_residuals(a, x, b).maxCoeff();
+  CMatrix<double> zy, azy, by;
+  block_gmres(a, s, c, r0, target, kmax, zy, azy, by, r, breakdown);
+  x = std::move(zy);
+  Eigen::VectorXd rel(b.cols());
+  if (breakdown) {
+    // The column-wise GMRES on r0 (from the least-squares solution in span(U)).
+    CMatrix<double> e;
+    gmres(a, s, r0, target, kmax, e, r);
+    x = std::move(e);
+    if (c.cols() > 0) {
+      const CMatrix<double> coef = rfac.triangularView<Eigen::Upper>().solve(cb);
+      gemm(1.0, u, false, coef, 1.0, x);
+    }
+    rel = relative_residuals(a, x, b);
+  } else {
+    // x = U R⁻¹ (Cᴴb − B Y) + Z Y; A x = C (Cᴴb − B Y) + (A Z) Y (A U = C R): the true residual
+    // from the products A U and A Z already computed, in double.
+    CMatrix<double> ax = std::move(azy);
+    if (c.cols() > 0) {
+      const CMatrix<double> cby = cb - by;
+      const CMatrix<double> coef = rfac.triangularView<Eigen::Upper>().solve(cby);
+      gemm(1.0, u, false, coef, 1.0, x);
+      gemm(1.0, c, false, cby, 1.0, ax);
+    }
+    for (Eigen::Index j = 0; j < b.cols(); ++j) {
+      const double nb = b.col(j).norm();
+      rel(j) = nb > 0 ? (b.col(j) - ax.col(j)).norm() / nb : 0.0;
+    }
+  }
+  const double worst = rel.maxCoeff();
   r.residual = std::max(r.residual, worst);
   return worst <= rtol;
 }
 
-// The initial guess of reuse at ω: the solutions of the last two frequencies extrapolated
-// linearly in ω (one: that solution), when they are of the same kind and shape.
-bool initial_guess(const FastBlockState& s, double omega, const CMatrix<double>& b, CMatrix<double>& x0) {
-  const auto usable = [&](const CMatrix<double>& x, double w) {
-    return x.rows() == b.rows() && x.cols() == b.cols() && finite_positive(w) && finite_positive(omega) && w != omega;
-  };
-  if (!usable(s.x1, s.w1)) return false;
-  if (usable(s.x2, s.w2) && s.w2 != s.w1) {
-    x0 = s.x1 + ((omega - s.w1) / (s.w1 - s.w2)) * (s.x1 - s.x2);
-  } else {
-    x0 = s.x1;
-  }
-  return true;
-}
 
 void remember_solution(FastBlockState& s, double omega, const CMatrix<double>& x) {
   if (!finite_positive(omega)) return;
-  s.x2 = std::move(s.x1);
-  s.w2 = s.w1;
-  s.x1 = x;
-  s.w1 = omega;
+  if (!s.previous.empty() && (s.previous.front().rows() != x.rows() || s.previous.front().cols() != x.cols())) {
+    s.previous.clear();
+    s.previous_omega.clear();
+  }
+  if (!s.previous.empty() && s.previous_omega.front() == omega) {
+    s.previous.front() = x;  // the same ω again: its newest solution only
+    return;
+  }
+  s.previous.insert(s.previous.begin(), x);
+  s.previous_omega.insert(s.previous_omega.begin(), omega);
+  if (s.previous.size() > kRecycledSolutions) {
+    s.previous.pop_back();
+    s.previous_omega.pop_back();
+  }
 }
 
 }  // namespace
@@ -348,9 +475,7 @@ void fast_solve(const LinearSolverOptions& o, double omega, CMatrix<double>& a, 
   }
   const int before = r.iterations;
   if (s.cycle_frequencies == 0) s.cycle_cost = double(a.rows()) / (9.0 * double(b.cols()));
-  CMatrix<double> guess;
-  const CMatrix<double>* x0 = initial_guess(s, omega, b, guess) ? &guess : nullptr;
-  if (krylov(a, s, b, x0, rtol, o.max_iterations, x, r)) {
+  if (krylov(a, s, b, rtol, o.max_iterations, x, r)) {
     const int k = r.iterations - before;
     s.cycle_cost += k;
     ++s.cycle_frequencies;
@@ -365,7 +490,7 @@ void fast_solve(const LinearSolverOptions& o, double omega, CMatrix<double>& a, 
     factor_single(a, omega, s, r);
     r.reused = false;
     const int again = r.iterations;
-    if (krylov(a, s, b, x0, rtol, o.max_iterations, x, r)) {
+    if (krylov(a, s, b, rtol, o.max_iterations, x, r)) {
       s.cycle_cost = double(a.rows()) / (9.0 * double(b.cols())) + (r.iterations - again);
       s.cycle_frequencies = 1;
       remember_solution(s, omega, x);

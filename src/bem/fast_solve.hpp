@@ -38,6 +38,7 @@
 // Depends on: linalg (LAPACK/BLAS), solver.hpp's option types.
 #pragma once
 
+#include <cstddef>
 #include <limits>
 #include <vector>
 
@@ -45,6 +46,9 @@
 #include "bem/solver.hpp"
 
 namespace abreast::bem {
+
+/// reuse: how many previous solutions span the recycled space (6 × the right-hand sides).
+inline constexpr std::size_t kRecycledSolutions = 6;
 
 /// Per symmetry block, kept between frequencies: the single-precision factorisation.
 struct FastBlockState {
@@ -56,9 +60,10 @@ struct FastBlockState {
   /// plus the iterations since) and the frequencies it served (refactor_iterations = 0).
   double cycle_cost = 0.0;
   int cycle_frequencies = 0;
-  /// reuse: the solutions of the last two frequencies (ω = w1, w2) for the initial guess.
-  CMatrix<double> x1, x2;
-  double w1 = std::numeric_limits<double>::quiet_NaN(), w2 = std::numeric_limits<double>::quiet_NaN();
+  /// reuse: the solutions of the last frequencies solved (newest first, finite ω > 0, all of
+  /// one shape), whose span is the recycled space of the next solve.
+  std::vector<CMatrix<double>> previous;
+  std::vector<double> previous_omega;
 };
 
 /// What one block's fast solve did (accumulated into SolveTimings by the solver).

@@ -116,6 +116,27 @@ void matmul<float>(const CMatrix<float>& a, const CMatrix<float>& b, CMatrix<flo
               static_cast<int>(b.rows()), &zero, c.data(), static_cast<int>(c.rows()));
 }
 
+void gemm(std::complex<double> alpha, const Eigen::Ref<const CMatrix<double>>& a, bool adjoint,
+          const Eigen::Ref<const CMatrix<double>>& b, std::complex<double> beta, Eigen::Ref<CMatrix<double>> c) {
+  const auto rows = adjoint ? a.cols() : a.rows(), inner = adjoint ? a.rows() : a.cols();
+  if (c.rows() != rows || c.cols() != b.cols() || b.rows() != inner) {
+    throw std::invalid_argument("bem::gemm: shapes " + std::to_string(c.rows()) + "x" + std::to_string(c.cols()) +
+                                " != op(a) b (expected matching shapes)");
+  }
+  if (c.size() == 0) return;
+  if (inner == 0) {
+    if (beta == std::complex<double>(0.0, 0.0)) {
+      c.setZero();
+    } else {
+      c *= beta;
+    }
+    return;
+  }
+  cblas_zgemm(CblasColMajor, adjoint ? CblasConjTrans : CblasNoTrans, CblasNoTrans, static_cast<int>(rows),
+              static_cast<int>(c.cols()), static_cast<int>(inner), &alpha, a.data(), static_cast<int>(a.outerStride()),
+              b.data(), static_cast<int>(b.outerStride()), &beta, c.data(), static_cast<int>(c.outerStride()));
+}
+
 void set_blas_threads(int n) { openblas_set_num_threads(n); }
 int blas_threads() { return openblas_get_num_threads(); }
 const char* blas_threading() {

@@ -33,6 +33,11 @@ void least_squares(CMatrix<T>& a, CMatrix<T>& b);
 template <class T>
 void matmul(const CMatrix<T>& a, const CMatrix<T>& b, CMatrix<T>& c);
 
+/// c = α op(a) b + β c (zgemm), op(a) = a, or aᴴ when `adjoint`; a, b, c may be blocks of
+/// column-major matrices (unit inner stride); c keeps its shape (it must fit op(a) b).
+void gemm(std::complex<double> alpha, const Eigen::Ref<const CMatrix<double>>& a, bool adjoint,
+          const Eigen::Ref<const CMatrix<double>>& b, std::complex<double> beta, Eigen::Ref<CMatrix<double>> c);
+
 /// Number of OpenBLAS threads (for benchmarks; the assembly uses OpenMP separately).
 void set_blas_threads(int n);
 int blas_threads();

@@ -1,5 +1,6 @@
 // See solve_memory.hpp.
 #include "study/solve_memory.hpp"
+#include "bem/fast_solve.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -31,7 +32,10 @@ MemoryEstimate estimate_solve_memory(const FrequencySummary& f, int n_points, in
   e.baseline_mb = baseline_mb;
   if (f.linear_solver != "dense") {
     const double single_lu = f.n_symmetry_blocks * double(f.block_rows) * double(f.block_unknowns) * 8.0 / MiB;
-    const double krylov = f.linear_solver == "reuse" ? (f.linear_solver_max_iterations + 3.0) * n * m * 16.0 / MiB : 0.0;
+    // reuse at most: the bases V, Z and A Z (3 max_iterations + 1 blocks of the right-hand
+    // sides' size), the previous solutions and the recycled space's transients (5 × kRecycledSolutions).
+    const double blocks = 3.0 * f.linear_solver_max_iterations + 1.0 + 5.0 * double(bem::kRecycledSolutions);
+    const double krylov = f.linear_solver == "reuse" ? blocks * n * m * 16.0 / MiB : 0.0;
     e.fast_solve_mb = single_lu + krylov;
   }
   return e;

@@ -26,9 +26,11 @@
 // in it (what is resident already is not in MemAvailable).
 // Fast linear solves (linear_solver: mixed | reuse, bem/fast_solve.hpp) add their single-precision
 // LU per block (8 bytes a complex entry; kept between frequencies) and, for reuse, the Krylov
-// basis and the two previous solutions (≈ (max_iterations + 3) × the right-hand sides):
-// measured (reuse, N = 1,124, 1 thread): 95 MiB estimated (18 of them this term) against 81 MiB
-// ru_maxrss; without the term the estimate, 77 MiB, was below the peak.
+// bases and the recycled space of the previous solutions (at most (3 max_iterations + 31) × the
+// right-hand sides, bem/fast_solve.hpp; the bases grow with the iterations, most solves use < 10):
+// measured before the recycled space (reuse, N = 1,124, 1 thread): 95 MiB estimated (18 of them
+// this term, then (max_iterations + 3) blocks) against 81 MiB ru_maxrss; without the term the
+// estimate, 77 MiB, was below the peak.
 // Depends on: study/summary (the solver's sizes).
 #pragma once
 

@@ -13,10 +13,14 @@
 // user reads from the curves (issue 16: "1e-6 relative on A, B, F").
 #include <gtest/gtest.h>
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
+#include <random>
 #include <vector>
 
+#include "bem/fast_solve.hpp"
 #include "bem/solver.hpp"
 #include "bem/symmetry.hpp"
 #include "mesh/generators.hpp"
@@ -142,6 +146,156 @@ TEST(BemFastSolve, FallbacksToTheDoubleLuAreTakenAndReported) {
   EXPECT_EQ(t.fallbacks, 1);
   EXPECT_EQ(t.factorisations, 2) << "a fresh single LU at ω, then the double LU";
   EXPECT_LE(worst_error(r, reference().results[1]), 1e-13);
+}
+
+// reuse's recycled space (fast_solve.hpp), on a smooth family of second-kind systems
+// A(ω) = I + K₀ + ω K₁ + ω² K₂ (N = 240, complex Gaussian K scaled so that ‖K(ω)‖ ≲ 0.9:
+// κ(A) ≲ 20, as the BEM's) with right-hand sides b(ω) = B₀ + ω B₁ + e^{3iω} B₂ (m = 6), solved
+// directly by fast_prepare / fast_solve as the solver does, one state through the sweep.
+struct SmoothFamily {
+  static constexpr int n = 240, m = 6;
+  CMatrix<double> k0, k1, k2, b0, b1, b2;
+  SmoothFamily() {
+    std::mt19937 gen(16);
+    std::normal_distribution<double> normal;
+    const auto gaussian = [&](int rows, int cols, double scale) {
+      CMatrix<double> x(rows, cols);
+      for (Eigen::Index j = 0; j < cols; ++j)
+        for (Eigen::Index i = 0; i < rows; ++i) x(i, j) = scale * std::complex<double>(normal(gen), normal(gen));
+      return x;
+    };
+    const double s = 1.0 / std::sqrt(2.0 * n);  // entries of unit variance / 2n: ‖K‖ ≈ 2 × scale
+    k0 = gaussian(n, n, 0.2 * s);
+    k1 = gaussian(n, n, 0.1 * s);
+    k2 = gaussian(n, n, 0.03 * s);
+    b0 = gaussian(n, m, 1.0);
+    b1 = gaussian(n, m, 0.5);
+    b2 = gaussian(n, m, 0.3);
+  }
+  CMatrix<double> a(double w) const {
+    return CMatrix<double>::Identity(n, n) + k0 + w * k1 + (w * w) * k2;
+  }
+  CMatrix<double> b(double w) const { return b0 + w * b1 + std::exp(std::complex<double>(0.0, 3.0 * w)) * b2; }
+};
+
+LinearSolverOptions reuse_options() {
+  LinearSolverOptions o;
+  o.method = SolveMethod::reuse;
+  o.refactor_iterations = 1000;  // one factorisation for the whole family (what is tested is the recycling)
+  return o;
+}
+
+double relative_error(const CMatrix<double>& x, const CMatrix<double>& ref) {
+  double e = 0;
+  for (Eigen::Index j = 0; j < x.cols(); ++j) e = std::max(e, (x.col(j) - ref.col(j)).norm() / ref.col(j).norm());
+  return e;
+}
+double explicit_residual(const CMatrix<double>& a, const CMatrix<double>& x, const CMatrix<double>& b) {
+  double e = 0;
+  for (Eigen::Index j = 0; j < x.cols(); ++j)
+    if (b.col(j).norm() > 0) e = std::max(e, (b.col(j) - a * x.col(j)).norm() / b.col(j).norm());
+  return e;
+}
+
+// Each frequency within the tolerance of the double LU solve; the residual the solve reports
+// (from the products A U, A Z it computed) equal to a fresh ‖b − A x‖ to round-off; the state
+// keeps the last kRecycledSolutions solutions; and at the last frequency the recycled space
+// saves iterations against the same preconditioner without it.
+TEST(BemFastSolve, RecycledSpaceOfThePreviousSolutionsMatchesTheDoubleSolve) {
+  const SmoothFamily f;
+  const LinearSolverOptions o = reuse_options();
+  FastBlockState s;
+  for (int i = 0; i < 9; ++i) {
+    const double w = 1.0 + 0.05 * i;
+    CMatrix<double> a = f.a(w), x = f.b(w);
+    const CMatrix<double> rhs = x, dense = a.partialPivLu().solve(rhs);
+    FastSolveReport r;
+    fast_prepare(o, w, a, s, r);
+    FastBlockState without = s;  // the same factors, no recycled space
+    without.previous.clear();
+    without.previous_omega.clear();
+    fast_solve(o, w, a, s, x, r);
+    const double err = relative_error(x, dense), res = explicit_residual(a, x, rhs);
+    std::printf("recycled, omega %.2f: %d iterations, residual %.2e (fresh product %.2e), error vs LU %.2e\n", w,
+                r.iterations, r.residual, res, err);
+    EXPECT_LE(err, 1e-6);
+    EXPECT_LE(res, 1e-7) << "the stopping rule: tolerance / 10";
+    // Round-off of the products' sums against one product: u₆₄ × ‖A‖‖x‖/‖b‖ × a few hundred.
+    EXPECT_NEAR(r.residual, res, 1e-12);
+    EXPECT_EQ(r.fallbacks, 0);
+    EXPECT_EQ(r.factorisations, i == 0 ? 1 : 0);
+    EXPECT_EQ(s.previous.size(), std::min<std::size_t>(std::size_t(i) + 1, kRecycledSolutions));
+    if (i == 8) {
+      CMatrix<double> a2 = f.a(w), x2 = rhs;
+      FastSolveReport r2;
+      fast_solve(o, w, a2, without, x2, r2);
+      std::printf("  without the recycled space: %d iterations, error vs LU %.2e\n", r2.iterations,
+                  relative_error(x2, dense));
+      EXPECT_LT(r.iterations, r2.iterations);
+      EXPECT_LE(relative_error(x2, dense), 1e-6);
+    }
+  }
+}
+
+// The recycled space's degenerate cases are handled, not failures: solutions that depend on
+// each other (A and b independent of ω: every previous solution the same) are reduced to
+// independent ones, the same ω solved again keeps one solution, a zero right-hand side
+// column (the block breaks down: the column-wise GMRES) gives a zero column and leaves the
+// other columns recycled, and a change of shape starts the history again.
+TEST(BemFastSolve, RecycledSpaceFallsBackOnDependentOrZeroColumns) {
+  const SmoothFamily f;
+  const LinearSolverOptions o = reuse_options();
+  FastBlockState s;
+  const CMatrix<double> a0 = f.a(1.0), b0 = f.b(1.0), dense = a0.partialPivLu().solve(b0);
+  for (int i = 0; i < 4; ++i) {
+    const double w = 1.0 + 0.05 * i;  // distinct ω, the same system
+    CMatrix<double> a = a0, x = b0;
+    FastSolveReport r;
+    fast_prepare(o, w, a, s, r);
+    fast_solve(o, w, a, s, x, r);
+    EXPECT_LE(relative_error(x, dense), 1e-6) << i;
+    EXPECT_EQ(r.fallbacks, 0) << i;
+    EXPECT_LE(explicit_residual(a0, x, b0), 1e-7) << i;
+  }
+  EXPECT_EQ(s.previous.size(), 4u);
+  {  // the same ω again
+    CMatrix<double> a = a0, x = b0;
+    FastSolveReport r;
+    fast_prepare(o, 1.15, a, s, r);
+    fast_solve(o, 1.15, a, s, x, r);
+    EXPECT_EQ(s.previous.size(), 4u);
+    EXPECT_LE(relative_error(x, dense), 1e-6);
+  }
+  {  // a zero column
+    const double w = 1.3;
+    CMatrix<double> a = f.a(w), x = f.b(w);
+    x.col(2).setZero();
+    const CMatrix<double> rhs = x, ref = a.partialPivLu().solve(rhs);
+    FastSolveReport r;
+    fast_prepare(o, w, a, s, r);
+    fast_solve(o, w, a, s, x, r);
+    EXPECT_EQ(x.col(2).norm(), 0.0);
+    EXPECT_EQ(r.fallbacks, 0);
+    for (Eigen::Index j : {0, 1, 3, 4, 5}) EXPECT_LE((x.col(j) - ref.col(j)).norm() / ref.col(j).norm(), 1e-6) << j;
+    // The next frequency recycles the nonzero columns of that solution.
+    CMatrix<double> a2 = f.a(w + 0.05), x2 = f.b(w + 0.05);
+    const CMatrix<double> ref2 = a2.partialPivLu().solve(x2);
+    FastSolveReport r2;
+    fast_prepare(o, w + 0.05, a2, s, r2);
+    fast_solve(o, w + 0.05, a2, s, x2, r2);
+    EXPECT_LE(relative_error(x2, ref2), 1e-6);
+    EXPECT_EQ(r2.fallbacks, 0);
+  }
+  {  // fewer right-hand sides: the history starts again
+    const double w = 1.4;
+    CMatrix<double> a = f.a(w), x = f.b(w).leftCols(4);
+    const CMatrix<double> ref = a.partialPivLu().solve(x);
+    FastSolveReport r;
+    fast_prepare(o, w, a, s, r);
+    fast_solve(o, w, a, s, x, r);
+    EXPECT_LE(relative_error(x, ref), 1e-6);
+    EXPECT_EQ(s.previous.size(), 1u);
+  }
 }
 
 TEST(BemFastSolve, BadOptionsAreRefused) {
