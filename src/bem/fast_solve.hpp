@@ -11,30 +11,48 @@
 //   true residual ‖b − A x‖₂ ≤ (tolerance/10)·‖b‖₂ (as reuse below); fails when a step
 //   shrinks the largest residual by less than 2 (κ u₃₂ too large) or after max_iterations
 //   steps; on failure the double LU (zgetrf) of A solves instead (a fallback).
-// reuse (flexible GMRES: Saad & Schultz 1986, Saad 1993; right-preconditioned, one Krylov
-//   basis per column, the products A Z and M⁻¹ V batched over the unconverged columns as
-//   BLAS-3; z_k = M⁻¹v_k kept in double so that x = Z y is exact to double round-off): M = the
-//   single-precision LU of the matrix of an earlier frequency ω₀ (A(ω) changes smoothly
-//   with ω: the wave part of the Green function through ν = ω²/g). Stops when every
-//   column's true residual ‖b − A x‖₂ ≤ (tolerance/10)·‖b‖₂ (the factor 10 covers κ(A) of
-//   the two-body test's systems; measured errors there in the test). When to refactor: with
+// reuse (flexible block GMRES in a recycled space; block FGMRES: O'Leary 1980, Saad 1993,
+//   Saad 2003 §6.12 and §9.4.1; the recycled space as in GCRO, de Sturler 1999, and GCRO-DR,
+//   Parks, de Sturler, Mackey, Johnson & Maiti 2006 §2, but spanned by the previous
+//   frequencies' solutions instead of harmonic Ritz vectors): M = the single-precision LU of
+//   the matrix of an earlier frequency ω₀ (A(ω) changes smoothly with ω: the wave part of the
+//   Green function through ν = ω²/g). U = the last kRecycledSolutions (6) solutions, every
+//   column (6m directions), C = A U orthonormal (one zgemm, CholQR2); x₀ = U R⁻¹Cᴴb is the
+//   least-squares solution in span(U), then block FGMRES on (I − CCᴴ) A M⁻¹ from r₀ = b − CCᴴb,
+//   z_k = M⁻¹v_k kept in double so that A Z = C B + V H̄ holds to double round-off; x = U R⁻¹
+//   (Cᴴb − B y) + Z y minimises ‖b − A x‖ over span(U) + span(Z). The products M⁻¹V, A Z, the
+//   Gram-Schmidt against [C V] and Z y are BLAS-3 on all m columns. Why: the extrapolation
+//   of the previous solutions in ω (the earlier initial guess) left r₀ ≈ 0.2 at N = 7,977
+//   (the diffraction solutions turn by k·L ≈ 0.4 rad a step along the 6 m box; quadratic
+//   and cubic extrapolation no better), the span of 6 solutions 7e-4…3e-3 (3 solutions:
+//   2e-2); the iterations then grow much less with ω − ω₀.
+//   Stops when every column's true residual ‖b − A x‖₂ ≤ (tolerance/10)·‖b‖₂ (the factor 10
+//   covers κ(A) of the two-body test's systems; measured errors there in the test), the
+//   residual formed from the products A U and A Z the iterations computed (b − C(Cᴴb − B y)
+//   − (A Z) y; A U = C R), not one more product: equal to a fresh ‖b − A x‖ to 1e-12 in
+//   the tests. When to refactor: with
 //   refactor_iterations = k > 0, after a frequency that needed more than k iterations; with
 //   0 (auto, the default) by the renewal rule of least mean cost per frequency: refactor
 //   when a frequency's iterations exceed the cycle's mean cost per frequency, the cycle's
 //   cost being the LU's, modelled as N/(9m) iterations ((4/3)N³ flops of cgetrf, at about
 //   the rate of zgemm, against 12N²m per iteration: zgemm 8N²m plus cgetrs 8N²m at half the
 //   time; m columns), plus its iterations so far. No convergence in max_iterations: a
-//   fresh single LU at ω and GMRES again; failing that, the double LU. Initial guess: the
-//   solutions of the two previous frequencies extrapolated linearly in ω (σ(ω) is smooth;
-//   the error of the guess is O(Δω²)), dropped when its residual exceeds ‖b‖; GMRES then
-//   solves for the correction.
+//   fresh single LU at ω and GMRES again; failing that, the double LU. The recycled space
+//   drops its oldest solutions while A U's columns are numerically dependent (Gram-Schmidt
+//   norm < 1e-6 of the column's), leaves out zero columns, and starts again when the shape
+//   changes (the lids' onset); a first block with a zero or dependent column takes the
+//   column-wise FGMRES (one basis per column) from x₀.
 //   A matrix at ω = 0 or ∞ (another Green function) is never preconditioned by a finite ω's.
 // Measured (tolerance 1e-6; error = max |X − X_dense| / max |X_dense| over A, B and F at one
 // frequency): two unequal boxes without symmetry, N = 1,950 (tests/bem/test_bem_fast_solve):
 // mixed 1 refinement step, 6.8e-15 to 1.3e-14; reuse from a fresh LU 2 iterations, 1.4e-14,
-// from the previous frequency's LU (Δω/ω = 2 %) 3 iterations, 7.3e-12. Benchmark sweeps
-// (bench/bench_bem_large, N = 2,016 to 7,977, panels of λ/8 at the top frequency): mixed
-// ≤ 1.5e-10, reuse ≤ 2.5e-8 with 4-11 iterations per frequency (docs/performance_bem.md).
+// from the previous frequency's LU (Δω/ω = 2 %, one recycled solution) 2 iterations, 5.3e-9.
+// A smooth synthetic family (N = 240, same test file): 1 iteration with 6 recycled solutions
+// against 6 without. Benchmark sweeps (bench/bench_bem_large, N = 2,016 to 7,977, panels of
+// λ/8 at the top frequency): mixed ≤ 1.5e-10; reuse over the whole 100-frequency sweep at
+// N = 2,016 2.5 iterations and 0.07 LUs a frequency, error ≤ 3.9e-9; at N = 7,977 5.5
+// iterations a frequency in the middle of the sweep (8.6 before), 9.7 at its top (11.1)
+// (docs/performance_bem.md).
 // Depends on: linalg (LAPACK/BLAS), solver.hpp's option types.
 #pragma once
 

@@ -31,7 +31,7 @@
 // measured before the recycled space (reuse, N = 1,124, 1 thread): 95 MiB estimated (18 of them
 // this term, then (max_iterations + 3) blocks) against 81 MiB ru_maxrss; without the term the
 // estimate, 77 MiB, was below the peak.
-// Depends on: study/summary (the solver's sizes).
+// Depends on: study/summary (the solver's sizes), bem/fast_solve (kRecycledSolutions).
 #pragma once
 
 #include <string>
