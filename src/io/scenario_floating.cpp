@@ -126,9 +126,9 @@ std::shared_ptr<FloatingScenario> parse_hydrodynamics(const YamlReader& y) {
   }
   if (y.optional(h, "state_space_max_order").IsDefined()) {
     const double o = y.required_double(h, "state_space_max_order", ctx);
-    if (!(o >= 1 && o <= 64 && o == std::round(o)))
+    if (!(o >= 1 && o <= 128 && o == std::round(o)))
       throw InputError(y.where(h["state_space_max_order"]), "key 'state_space_max_order' in hydrodynamics is out of range",
-                       "a whole number of states 1-64");
+                       "a whole number of states 1-128");
     f->options.state_space.max_order = static_cast<int>(o);
   }
   // `environment`, optional: must agree with the database's.

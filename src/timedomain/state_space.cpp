@@ -46,29 +46,42 @@ std::complex<double> mode_transfer(const KernelMode& m, double omega) {
   return (m.a * s + m.b * m.beta) / d;
 }
 
+// e^{(σ + iβ) k dt} for k = 0 … count − 1 into out (re, im interleaved per k), by the
+// recurrence w_{k+1} = w_k e^{(σ + iβ)dt}, re-anchored with exp/cos/sin every kAnchor samples
+// so that the rounding of the recurrence stays below ~kAnchor·1e-16 relative (it replaces one
+// exp and one sincos per sample and mode, which were most of the fit's time).
+constexpr int kAnchor = 64;
+void mode_samples(const KernelMode& m, double dt, int count, std::vector<std::complex<double>>& out) {
+  out.resize(static_cast<std::size_t>(count));
+  const std::complex<double> z = std::exp(std::complex<double>(m.sigma * dt, m.beta * dt));
+  std::complex<double> w = 1.0;
+  for (int k = 0; k < count; ++k) {
+    if (k % kAnchor == 0) w = std::exp(std::complex<double>(m.sigma * k * dt, m.beta * k * dt));
+    out[static_cast<std::size_t>(k)] = w;
+    w *= z;
+  }
+}
+
 // Residues by least squares for fixed poles; returns the fitted modes.
 std::vector<KernelMode> fit_residues(std::vector<KernelMode> modes, const EntrySamples& s) {
   int cols = 0;
   for (const auto& m : modes) cols += m.beta == 0.0 ? 1 : 2;
   const int rows = static_cast<int>(s.fit.size());
   Eigen::MatrixXd P(rows, cols);
-  Eigen::VectorXd h(rows);
-  for (int k = 0; k < rows; ++k) {
-    const double t = k * s.dt_fit;
-    h(k) = s.fit[k];
-    int c = 0;
-    for (const auto& m : modes) {
-      const double e = std::exp(m.sigma * t);
-      if (m.beta == 0.0) {
-        P(k, c++) = e;
-      } else {
-        P(k, c++) = e * std::cos(m.beta * t);
-        P(k, c++) = e * std::sin(m.beta * t);
-      }
+  const Eigen::VectorXd h = Eigen::Map<const Eigen::VectorXd>(s.fit.data(), rows);
+  std::vector<std::complex<double>> w;
+  int c = 0;
+  for (const auto& m : modes) {
+    mode_samples(m, s.dt_fit, rows, w);
+    for (int k = 0; k < rows; ++k) P(k, c) = w[static_cast<std::size_t>(k)].real();
+    ++c;
+    if (m.beta != 0.0) {
+      for (int k = 0; k < rows; ++k) P(k, c) = w[static_cast<std::size_t>(k)].imag();
+      ++c;
     }
   }
   const Eigen::VectorXd x = P.completeOrthogonalDecomposition().solve(h);
-  int c = 0;
+  c = 0;
   for (auto& m : modes) {
     m.a = x(c++);
     if (m.beta != 0.0) m.b = x(c++);
@@ -77,11 +90,20 @@ std::vector<KernelMode> fit_residues(std::vector<KernelMode> modes, const EntryS
 }
 
 double entry_error(const std::vector<KernelMode>& modes, const EntrySamples& s, double norm) {
+  const int count = static_cast<int>(s.full.size());
+  std::vector<double> f(s.full.size(), 0.0);
+  std::vector<std::complex<double>> w;
+  for (const auto& m : modes) {
+    mode_samples(m, s.dt, count, w);
+    for (int k = 0; k < count; ++k) {
+      const std::complex<double> q = w[static_cast<std::size_t>(k)];
+      f[static_cast<std::size_t>(k)] += m.a * q.real() + (m.beta == 0.0 ? 0.0 : m.b * q.imag());
+    }
+  }
   double e2 = 0;
-  for (size_t k = 0; k < s.full.size(); ++k) {
-    double f = 0;
-    for (const auto& m : modes) f += mode_value(m, k * s.dt);
-    e2 += (f - s.full[k]) * (f - s.full[k]);
+  for (int k = 0; k < count; ++k) {
+    const double d = f[static_cast<std::size_t>(k)] - s.full[static_cast<std::size_t>(k)];
+    e2 += d * d;
   }
   return std::sqrt(e2) / norm;
 }
@@ -116,11 +138,12 @@ KernelEntryFit fit_entry(int i, int j, const EntrySamples& s, double norm, doubl
   best.col = j;
   best.error = std::numeric_limits<double>::infinity();
   const int r_max = std::min(opt.max_order, L - 1);
+  // Uᵀ H1 V once for the largest order: each order's A_d is its leading r × r block, scaled.
+  const Eigen::MatrixXd UHV = svd.matrixU().leftCols(r_max).transpose() * H1 * svd.matrixV().leftCols(r_max);
   for (int r = 1; r <= r_max; ++r) {
     if (S(r - 1) <= S(0) * 1e-13) break;
     const Eigen::VectorXd isq = S.head(r).cwiseSqrt().cwiseInverse();
-    const Eigen::MatrixXd Ad = isq.asDiagonal() * (svd.matrixU().leftCols(r).transpose() * H1 * svd.matrixV().leftCols(r)) *
-                               isq.asDiagonal();
+    const Eigen::MatrixXd Ad = isq.asDiagonal() * UHV.topLeftCorner(r, r) * isq.asDiagonal();
     const Eigen::EigenSolver<Eigen::MatrixXd> es(Ad, false);
     std::vector<KernelMode> modes;
     int reflected = 0;

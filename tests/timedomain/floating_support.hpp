@@ -42,13 +42,16 @@ inline std::string diag6(const double* d) {
 /// Scenario text: the named database bodies floating (same names), the external springs as a
 /// `linear` element and the external dampers as viscous damping (both also in the database's
 /// RAO), `extra` appended (waves: ..., simulation keys are given here). `body_keys`, when
-/// given, adds keys to each body's map in order (e.g. "velocity: [0, 0, 0.01]"; "" for none).
+/// given, adds keys to each body's map in order (e.g. "velocity: [0, 0, 0.01]"; "" for none);
+/// `hydro_keys` adds keys to the hydrodynamics map (e.g. "state_space_tolerance: 0.001").
 inline std::string floating_scenario(const std::string& database, const std::vector<std::string>& bodies,
                                      const std::string& radiation, double dt, double duration,
-                                     const std::string& extra, const std::vector<std::string>& body_keys = {}) {
+                                     const std::string& extra, const std::vector<std::string>& body_keys = {},
+                                     const std::string& hydro_keys = "") {
   std::string s = "simulation: {duration: " + std::to_string(duration) + ", time_step: " + std::to_string(dt) +
                   ", output_step: " + std::to_string(dt) + "}\n";
-  s += "hydrodynamics: {database: '" + (database_dir() / database).string() + "', radiation: " + radiation + "}\n";
+  s += "hydrodynamics: {database: '" + (database_dir() / database).string() + "', radiation: " + radiation +
+       (hydro_keys.empty() ? "" : ", " + hydro_keys) + "}\n";
   s += "bodies:\n";
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     const std::string more = i < body_keys.size() && !body_keys[i].empty() ? ", " + body_keys[i] : "";

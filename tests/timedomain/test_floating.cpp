@@ -92,12 +92,13 @@ Eigen::MatrixXcd kernel_rao(const abreast::io::Scenario& sc, const abreast::io::
 // Runs the regular wave at ω and compares every DOF with the reference RAO; `assert_it`
 // false: only the worst is recorded.
 void compare(const std::string& database, const std::vector<std::string>& bodies, const std::string& radiation,
-             double omega, double heading_deg, Reference ref, Worst& worst, Worst& worst_database) {
+             const std::string& hydro_keys, double omega, double heading_deg, Reference ref, Worst& worst,
+             Worst& worst_database) {
   const abreast::io::Dataset d = abreast::io::read_netcdf(database_dir() / database);
   const std::string waves = fmt::format("waves: {{type: regular, amplitude: {}, omega: {}, heading_deg: {}, ramp: 5.0}}\n",
                                         kAmplitude, omega, heading_deg);
   const auto sc = abreast::io::parse_scenario(
-      floating_scenario(database, bodies, radiation, kDt, kDuration, waves), "td_test.yaml");
+      floating_scenario(database, bodies, radiation, kDt, kDuration, waves, {}, hydro_keys), "td_test.yaml");
   const abreast::test::Record r = abreast::test::run(sc, kFitFrom);
   const std::size_t w = abreast::test::omega_index(d, omega), h = abreast::test::heading_index(d, heading_deg);
   ASSERT_NEAR(d.omegas[w], omega, 1e-9) << "the test frequencies are database frequencies";
@@ -139,9 +140,9 @@ void compare(const std::string& database, const std::vector<std::string>& bodies
 const std::vector<double> kOmegas = {3.0, 4.0, 5.0, 5.8, 6.0, 7.0, 8.0, 10.0};
 
 void sweep(const std::string& database, const std::vector<std::string>& bodies, const std::string& radiation,
-           Reference ref) {
+           Reference ref, const std::string& hydro_keys = "") {
   Worst worst, worst_database;
-  for (double w : kOmegas) compare(database, bodies, radiation, w, 45.0, ref, worst, worst_database);
+  for (double w : kOmegas) compare(database, bodies, radiation, hydro_keys, w, 45.0, ref, worst, worst_database);
   std::printf("%s, %s: against the database's RAO worst amplitude %.3g %% (%s), phase %.3g rad\n", database.c_str(),
               radiation.c_str(), 100 * worst_database.amplitude, worst_database.where.c_str(), worst_database.phase);
   if (ref != Reference::database)
@@ -161,8 +162,9 @@ TEST(FloatingTimeDomain, CoupledBargesEqualFrequencyDomainWithConvolution) {
   sweep("td_two_barges_resolved.nc", {"barge1", "barge2"}, "convolution", Reference::both);
 }
 
-TEST(FloatingTimeDomain, CoupledBargesEqualFrequencyDomainOfTheirKernelsWithStateSpace) {
-  sweep("td_two_barges_resolved.nc", {"barge1", "barge2"}, "state_space", Reference::kernels);
+TEST(FloatingTimeDomain, CoupledBargesEqualFrequencyDomainWithStateSpace) {
+  sweep("td_two_barges_resolved.nc", {"barge1", "barge2"}, "state_space", Reference::both,
+        "state_space_tolerance: 0.001, state_space_max_order: 80");
 }
 
 }  // namespace
