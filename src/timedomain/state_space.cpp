@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -222,8 +223,69 @@ Eigen::MatrixXd StateSpaceFit::kernel(double t) const {
   return K;
 }
 
+namespace {
+
+// The last fit and what it was made from (state_space.hpp, fit_state_space): the fit reads
+// only these members of the kernels, and every option.
+struct LastFit {
+  std::mutex mutex;
+  bool valid = false;
+  double time_step = 0, memory = 0;
+  std::vector<Eigen::MatrixXd> K, band_damping;
+  std::vector<double> band_omega;
+  StateSpaceOptions options;
+  StateSpaceFit fit;
+};
+LastFit& last_fit() {
+  static LastFit last;
+  return last;
+}
+
+bool same_options(const StateSpaceOptions& a, const StateSpaceOptions& b) {
+  return a.tolerance == b.tolerance && a.max_order == b.max_order && a.fit_samples == b.fit_samples &&
+         a.negligible == b.negligible && a.passivity_tolerance == b.passivity_tolerance &&
+         a.passivity_points == b.passivity_points;
+}
+
+bool same_matrices(const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t q = 0; q < a.size(); ++q)
+    if (a[q].rows() != b[q].rows() || a[q].cols() != b[q].cols() || a[q] != b[q]) return false;
+  return true;
+}
+
+StateSpaceFit compute_fit(const RetardationKernels& k, const StateSpaceOptions& opt);
+
+}  // namespace
+
 StateSpaceFit fit_state_space(const RetardationKernels& k, const StateSpaceOptions& opt) {
   opt.validate();
+  LastFit& last = last_fit();
+  {
+    const std::lock_guard<std::mutex> lock(last.mutex);
+    if (last.valid && last.time_step == k.time_step && last.memory == k.memory && same_options(last.options, opt) &&
+        last.band_omega == k.band_omega && same_matrices(last.K, k.K) && same_matrices(last.band_damping, k.band_damping)) {
+      StateSpaceFit fit = last.fit;
+      fit.reused = true;
+      return fit;
+    }
+  }
+  StateSpaceFit fit = compute_fit(k, opt);  // outside the lock: fits of other kernels run in parallel
+  const std::lock_guard<std::mutex> lock(last.mutex);
+  last.valid = true;
+  last.time_step = k.time_step;
+  last.memory = k.memory;
+  last.K = k.K;
+  last.band_damping = k.band_damping;
+  last.band_omega = k.band_omega;
+  last.options = opt;
+  last.fit = fit;
+  return fit;
+}
+
+namespace {
+
+StateSpaceFit compute_fit(const RetardationKernels& k, const StateSpaceOptions& opt) {
   if (k.n_samples() < 8)
     throw std::invalid_argument(fmt::format("timedomain: {} kernel samples for a state-space fit, expected ≥ 8", k.n_samples()));
   const int n = k.n_dofs(), N = k.n_samples();
@@ -334,8 +396,6 @@ StateSpaceFit fit_state_space(const RetardationKernels& k, const StateSpaceOptio
   }
   return fit;
 }
-
-namespace {
 
 // One step of the modes' lanes (state_space.hpp, StateSpaceMemory's private comment): per
 // group of 4 lanes P ← λ P + CΓ u, u = v(in) per lane, and the output's history Σ Re P.

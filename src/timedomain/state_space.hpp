@@ -93,6 +93,7 @@ struct StateSpaceFit {
   bool passive = false;                 ///< passivity_margin ≥ −passivity_tolerance
   /// max over band ω_k and entries of |Re K_fit,ij(iω_k) − B_ij(ω_k)| / sqrt(max|B_ii| max|B_jj|)
   double band_error = 0.0;
+  bool reused = false;                  ///< a copy of the previous call's fit (same kernels and options)
   std::vector<std::string> warnings;
 
   Eigen::MatrixXcd transfer(double omega) const;  ///< K_fit(iω), n × n
@@ -102,6 +103,10 @@ struct StateSpaceFit {
 /// Fits every non-negligible kernel entry (see the file header). Entries with K_ji = K_ij
 /// (to 1e-9 relative) share one fit (each still gets its own states: the inputs differ).
 /// Throws std::invalid_argument for bad options or kernels with fewer than 8 samples.
+/// The last fit is kept in the process with a copy of what it read (K, time_step, memory,
+/// band_omega, band_damping, every option): a call with all of them equal (exactly, not by a
+/// hash) returns a copy of it with `reused` set, without fitting again (a sweep of frequencies,
+/// seeds or headings on one database fits once). Thread-safe.
 StateSpaceFit fit_state_space(const RetardationKernels& kernels, const StateSpaceOptions& options = {});
 
 /// The memory force of a StateSpaceFit, stepped exactly with first-order hold.

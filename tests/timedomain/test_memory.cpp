@@ -219,6 +219,34 @@ TEST(StateSpace, OrderFollowsTheTolerance) {
   EXPECT_TRUE(b.passive);
 }
 
+// The in-process reuse of the last fit (state_space.hpp, fit_state_space): the same kernels
+// and options give a copy (reused, equal modes); one kernel sample changed by 1e-12 relative,
+// or one option changed, is fitted again (not reused), and the refit equals a fresh fit.
+TEST(StateSpace, LastFitIsReusedOnlyForEqualKernelsAndOptions) {
+  const auto k = kernels_of(two_mode_kernel());
+  const auto first = td::fit_state_space(k);
+  const auto again = td::fit_state_space(k);
+  EXPECT_TRUE(again.reused);
+  ASSERT_EQ(again.entries.size(), first.entries.size());
+  for (std::size_t e = 0; e < first.entries.size(); ++e) {
+    ASSERT_EQ(again.entries[e].modes.size(), first.entries[e].modes.size());
+    for (std::size_t q = 0; q < first.entries[e].modes.size(); ++q) {
+      EXPECT_EQ(again.entries[e].modes[q].sigma, first.entries[e].modes[q].sigma);
+      EXPECT_EQ(again.entries[e].modes[q].a, first.entries[e].modes[q].a);
+    }
+  }
+  auto changed = k;
+  changed.K[3](0, 0) *= 1.0 + 1e-12;
+  const auto refit = td::fit_state_space(changed);
+  EXPECT_FALSE(refit.reused) << "a kernel sample differs";
+  td::StateSpaceOptions loose;
+  loose.tolerance = 0.3;
+  const auto other = td::fit_state_space(changed, loose);
+  EXPECT_FALSE(other.reused) << "an option differs";
+  EXPECT_LT(other.states, refit.states) << "the looser tolerance's own fit, not the previous one";
+  EXPECT_TRUE(td::fit_state_space(changed, loose).reused);
+}
+
 // Two bodies, 12 DOFs: body 1's DOF i couples with body 2's DOF i (P_m with the off-diagonal
 // blocks 0.3·diag), and within a body surge with pitch. Moving only body 1's surge, body 2's
 // surge feels the coupling force the analytic 12 × 12 kernel gives (1 %, direct
