@@ -19,6 +19,14 @@
 // transfer matrix, Re K_fit(iω) (K_fit(s) = Σ c(sI − A)⁻¹b, K(iω) = B(ω) + iω(A(ω) − A∞)),
 // must be positive semi-definite on a dense ω grid; its smallest eigenvalue relative to the
 // largest is reported.
+// Cost of the fit: one SVD and one Uᵀ H1 V per entry (order r's A_d is its leading r × r
+// block); each mode's samples e^{(σ+iβ)kΔt} by the recurrence w_{k+1} = w_k e^{(σ+iβ)Δt},
+// re-anchored with exp/sincos every 64 samples (rounding ≤ ~1e-14 relative) for the residues'
+// least squares and the L2 error. The two barges' 12 × 12 kernels of 5,279 samples
+// (td_two_barges_resolved.nc): 1.38 → 1.12 s CPU with the defaults (750 states), 3.92 → 1.84 s
+// with tolerance 0.001 and max_order 80 (1,866 states; then the pair's RAO is within 0.94 %
+// and 0.0081 rad of its database's, test_floating.cpp), the same fits as before.
+// Reuse: fit_state_space keeps its last fit (below); a sweep on one database fits once.
 // Stepping: exact for a velocity linear over each step (first-order hold),
 //   z_{k+1} = Φ z_k + Γ0 ẋ_k + Γ1 ẋ_{k+1},  Φ = e^{Ah},  Γ0 + Γ1 = ∫₀ʰ e^{As} ds b,
 //   Γ1 = ∫₀ʰ e^{A(h−s)} b s/h ds,

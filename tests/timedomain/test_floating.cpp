@@ -10,11 +10,12 @@
 //    `abreast solve` wrote, and against the RAO of the same frequency-domain equation with the
 //    radiation coefficients the kernels represent, A∞ − (1/ω)∫K sin ωt dt and ∫K cos ωt dt
 //    (separates the stepping from the database's consistency);
-//  - the pair, state space: against the RAO of its fit's K(iω) only. Against the database's
-//    RAO it is 4.5 % and 0.099 rad (barge2 roll at 6 rad/s; printed, not asserted): with the
-//    default fit tolerance (1 % L2 per kernel entry, at most 24 states) the sway kernels do not
-//    converge (2.6 %); with state_space_tolerance 0.001 and state_space_max_order 60 the fit's
-//    RAO meets the database's within 0.87 % and 0.017 rad, but its set-up takes 20 s per run.
+//  - the pair, state space: against the RAO `abreast solve` wrote and against the RAO of its
+//    fit's K(iω), with state_space_tolerance 0.001 and state_space_max_order 80 (1,866 states;
+//    the fit is made once for the 8 runs, state_space.hpp's reuse). The default fit (1 % L2 per
+//    kernel entry, at most 24 states) does not converge on the sway kernels (2.6 %) and its RAO
+//    is 4.5 % and 0.099 rad off the database's (barge2 roll at 6 rad/s; predicted from the
+//    fit's K(iω)); ≤ 60 states: 0.87 % and 0.017 rad (docs/theory_timedomain.md §8).
 // The pair's database here is td_two_barges_resolved.nc, tabulated every 0.1 rad/s (0.05 over
 // the gap modes): the kernels' memory (26 s) needs π/Δω ≥ 26 s; on td_two_barges.nc (0.2 rad/s
 // outside the gap modes, π/Δω = 15.7 s) the convolution misses its database's RAO by 3.2 % and
@@ -29,7 +30,9 @@
 // yaw coupling drifts by 0.5 kg·m² over 0.4-10 rad/s on a 0.05 rad/s grid, the database's own
 // inconsistency; likely the band's end: solved beyond 14 rad/s, the sway B has a peak of
 // 300 kg/s near 16 rad/s that the power-law tail cannot know), 0.24 % and 0.002 rad against the
-// kernels' RAO; state space 0.23 % and 0.0012 rad against its fit's RAO.
+// kernels' RAO; state space 0.94 % and 0.0081 rad against the database's RAO (barge2 surge at
+// 5.8 rad/s), 0.26 % and 0.0013 rad against its fit's RAO. CPU: the pair's state-space sweep
+// 4.5 s (12.3 s before with the default fit refitted per run, 1.4 s a fit).
 #include <gtest/gtest.h>
 
 #include <algorithm>
