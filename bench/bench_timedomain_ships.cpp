@@ -151,12 +151,16 @@ void BM_FloatingSetup(benchmark::State& state) {
   const auto method = static_cast<td::RadiationMethod>(state.range(0));
   (void)database();
   int states = 0;
+  bool reused = false;
   for (auto _ : state) {
     Built b = build(method, true, true);
     states = b.report.fit ? b.report.fit->states : 0;
+    reused = b.report.fit && b.report.fit->reused;
     benchmark::DoNotOptimize(b.model.elements.size());
   }
   state.counters["states"] = states;
+  // 1: the fit was the process's previous one, copied (fit_state_space's reuse), not timed.
+  state.counters["fit_reused"] = reused ? 1 : 0;
   state.SetLabel(td::to_string(method));
 }
 BENCHMARK(BM_FloatingSetup)

@@ -114,7 +114,8 @@ struct StateSpaceFit {
 /// The last fit is kept in the process with a copy of what it read (K, time_step, memory,
 /// band_omega, band_damping, every option): a call with all of them equal (exactly, not by a
 /// hash) returns a copy of it with `reused` set, without fitting again (a sweep of frequencies,
-/// seeds or headings on one database fits once). Thread-safe.
+/// seeds or headings on one database fits once). Thread-safe. The copy stays for the process's
+/// life (the two barges' 12 × 12 × 5,279 samples: 6 MB).
 StateSpaceFit fit_state_space(const RetardationKernels& kernels, const StateSpaceOptions& options = {});
 
 /// The memory force of a StateSpaceFit, stepped exactly with first-order hold.
