@@ -1,9 +1,9 @@
 // Bad input to floating-body scenarios (issue 11, "Done when" 7), through the built
 // `abreast simulate` (as tests/cli): a missing results file, a body the file lacks, NaN in a
 // key, a time step too long for the highest wave component (regular and irregular seas),
-// an unknown key in `waves`, `environment.rho` different from the database's. Each: exit
-// code 2 (abreast::InputError), exactly one line on stderr, `abreast: error: FILE:LINE: what
-// (expected ...)` with the file and line of the offending key (the messages of
+// an unknown key in `waves`, `environment.rho` different from the database's, a state-space
+// order out of its range. Each: exit code 2 (abreast::InputError), exactly one line on stderr,
+// `abreast: error: FILE:LINE: what (expected ...)` with the file and line of the offending key (the messages of
 // src/io/scenario_floating.cpp and src/timedomain/floating.cpp, compared in full), and no
 // output file (nor anything else) left in the run's directory.
 #include <gtest/gtest.h>
@@ -86,6 +86,17 @@ TEST(FloatingBadInput, NaNInAKey) {
                                                                 "  spectrum: {type: jonswap, hs: .nan, tp: 1.1}",
                                                                 "  heading_deg: 45"}),
                  "10: key 'hs' in waves.spectrum is NaN (expected a finite real number)");
+}
+
+// The state-space order admits 1-128 states per kernel entry (the two barges' database needs
+// 80 for its own RAO, test_floating.cpp); 129 and 0.5 are refused at the key's line.
+TEST(FloatingBadInput, StateSpaceMaxOrderOutOfRange) {
+  for (const std::string v : {"129", "0.5"}) {
+    std::vector<std::string> lines = head(db());
+    lines.insert(lines.begin() + 5, "  state_space_max_order: " + v);
+    expect_refused(simulate(lines), "6: key 'state_space_max_order' in hydrodynamics is out of range (expected a whole "
+                                    "number of states 1-128)");
+  }
 }
 
 TEST(FloatingBadInput, TimeStepTooLongForTheHighestWaveComponent) {
