@@ -3,9 +3,9 @@
 // key, a time step too long for the highest wave component (regular and irregular seas),
 // an unknown key in `waves`, `environment.rho` different from the database's, a state-space
 // order out of its range. Each: exit code 2 (abreast::InputError), exactly one line on stderr,
-// `abreast: error: FILE:LINE: what (expected ...)` with the file and line of the offending key (the messages of
-// src/io/scenario_floating.cpp and src/timedomain/floating.cpp, compared in full), and no
-// output file (nor anything else) left in the run's directory.
+// `abreast: error: FILE:LINE: what (expected ...)` with the file and line of the offending
+// key (the messages of src/io/scenario_floating.cpp and src/timedomain/floating.cpp, compared
+// in full), and no output file (nor anything else) left in the run's directory.
 #include <gtest/gtest.h>
 
 #include <filesystem>
