@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
@@ -46,29 +47,42 @@ std::complex<double> mode_transfer(const KernelMode& m, double omega) {
   return (m.a * s + m.b * m.beta) / d;
 }
 
+// e^{(σ + iβ) k dt} for k = 0 … count − 1 into out (re, im interleaved per k), by the
+// recurrence w_{k+1} = w_k e^{(σ + iβ)dt}, re-anchored with exp/cos/sin every kAnchor samples
+// so that the rounding of the recurrence stays below ~kAnchor·1e-16 relative (it replaces one
+// exp and one sincos per sample and mode, which were most of the fit's time).
+constexpr int kAnchor = 64;
+void mode_samples(const KernelMode& m, double dt, int count, std::vector<std::complex<double>>& out) {
+  out.resize(static_cast<std::size_t>(count));
+  const std::complex<double> z = std::exp(std::complex<double>(m.sigma * dt, m.beta * dt));
+  std::complex<double> w = 1.0;
+  for (int k = 0; k < count; ++k) {
+    if (k % kAnchor == 0) w = std::exp(std::complex<double>(m.sigma * k * dt, m.beta * k * dt));
+    out[static_cast<std::size_t>(k)] = w;
+    w *= z;
+  }
+}
+
 // Residues by least squares for fixed poles; returns the fitted modes.
 std::vector<KernelMode> fit_residues(std::vector<KernelMode> modes, const EntrySamples& s) {
   int cols = 0;
   for (const auto& m : modes) cols += m.beta == 0.0 ? 1 : 2;
   const int rows = static_cast<int>(s.fit.size());
   Eigen::MatrixXd P(rows, cols);
-  Eigen::VectorXd h(rows);
-  for (int k = 0; k < rows; ++k) {
-    const double t = k * s.dt_fit;
-    h(k) = s.fit[k];
-    int c = 0;
-    for (const auto& m : modes) {
-      const double e = std::exp(m.sigma * t);
-      if (m.beta == 0.0) {
-        P(k, c++) = e;
-      } else {
-        P(k, c++) = e * std::cos(m.beta * t);
-        P(k, c++) = e * std::sin(m.beta * t);
-      }
+  const Eigen::VectorXd h = Eigen::Map<const Eigen::VectorXd>(s.fit.data(), rows);
+  std::vector<std::complex<double>> w;
+  int c = 0;
+  for (const auto& m : modes) {
+    mode_samples(m, s.dt_fit, rows, w);
+    for (int k = 0; k < rows; ++k) P(k, c) = w[static_cast<std::size_t>(k)].real();
+    ++c;
+    if (m.beta != 0.0) {
+      for (int k = 0; k < rows; ++k) P(k, c) = w[static_cast<std::size_t>(k)].imag();
+      ++c;
     }
   }
   const Eigen::VectorXd x = P.completeOrthogonalDecomposition().solve(h);
-  int c = 0;
+  c = 0;
   for (auto& m : modes) {
     m.a = x(c++);
     if (m.beta != 0.0) m.b = x(c++);
@@ -77,11 +91,20 @@ std::vector<KernelMode> fit_residues(std::vector<KernelMode> modes, const EntryS
 }
 
 double entry_error(const std::vector<KernelMode>& modes, const EntrySamples& s, double norm) {
+  const int count = static_cast<int>(s.full.size());
+  std::vector<double> f(s.full.size(), 0.0);
+  std::vector<std::complex<double>> w;
+  for (const auto& m : modes) {
+    mode_samples(m, s.dt, count, w);
+    for (int k = 0; k < count; ++k) {
+      const std::complex<double> q = w[static_cast<std::size_t>(k)];
+      f[static_cast<std::size_t>(k)] += m.a * q.real() + (m.beta == 0.0 ? 0.0 : m.b * q.imag());
+    }
+  }
   double e2 = 0;
-  for (size_t k = 0; k < s.full.size(); ++k) {
-    double f = 0;
-    for (const auto& m : modes) f += mode_value(m, k * s.dt);
-    e2 += (f - s.full[k]) * (f - s.full[k]);
+  for (int k = 0; k < count; ++k) {
+    const double d = f[static_cast<std::size_t>(k)] - s.full[static_cast<std::size_t>(k)];
+    e2 += d * d;
   }
   return std::sqrt(e2) / norm;
 }
@@ -116,11 +139,12 @@ KernelEntryFit fit_entry(int i, int j, const EntrySamples& s, double norm, doubl
   best.col = j;
   best.error = std::numeric_limits<double>::infinity();
   const int r_max = std::min(opt.max_order, L - 1);
+  // Uᵀ H1 V once for the largest order: each order's A_d is its leading r × r block, scaled.
+  const Eigen::MatrixXd UHV = svd.matrixU().leftCols(r_max).transpose() * H1 * svd.matrixV().leftCols(r_max);
   for (int r = 1; r <= r_max; ++r) {
     if (S(r - 1) <= S(0) * 1e-13) break;
     const Eigen::VectorXd isq = S.head(r).cwiseSqrt().cwiseInverse();
-    const Eigen::MatrixXd Ad = isq.asDiagonal() * (svd.matrixU().leftCols(r).transpose() * H1 * svd.matrixV().leftCols(r)) *
-                               isq.asDiagonal();
+    const Eigen::MatrixXd Ad = isq.asDiagonal() * UHV.topLeftCorner(r, r) * isq.asDiagonal();
     const Eigen::EigenSolver<Eigen::MatrixXd> es(Ad, false);
     std::vector<KernelMode> modes;
     int reflected = 0;
@@ -199,8 +223,69 @@ Eigen::MatrixXd StateSpaceFit::kernel(double t) const {
   return K;
 }
 
+namespace {
+
+// The last fit and what it was made from (state_space.hpp, fit_state_space): the fit reads
+// only these members of the kernels, and every option.
+struct LastFit {
+  std::mutex mutex;
+  bool valid = false;
+  double time_step = 0, memory = 0;
+  std::vector<Eigen::MatrixXd> K, band_damping;
+  std::vector<double> band_omega;
+  StateSpaceOptions options;
+  StateSpaceFit fit;
+};
+LastFit& last_fit() {
+  static LastFit last;
+  return last;
+}
+
+bool same_options(const StateSpaceOptions& a, const StateSpaceOptions& b) {
+  return a.tolerance == b.tolerance && a.max_order == b.max_order && a.fit_samples == b.fit_samples &&
+         a.negligible == b.negligible && a.passivity_tolerance == b.passivity_tolerance &&
+         a.passivity_points == b.passivity_points;
+}
+
+bool same_matrices(const std::vector<Eigen::MatrixXd>& a, const std::vector<Eigen::MatrixXd>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t q = 0; q < a.size(); ++q)
+    if (a[q].rows() != b[q].rows() || a[q].cols() != b[q].cols() || a[q] != b[q]) return false;
+  return true;
+}
+
+StateSpaceFit compute_fit(const RetardationKernels& k, const StateSpaceOptions& opt);
+
+}  // namespace
+
 StateSpaceFit fit_state_space(const RetardationKernels& k, const StateSpaceOptions& opt) {
   opt.validate();
+  LastFit& last = last_fit();
+  {
+    const std::lock_guard<std::mutex> lock(last.mutex);
+    if (last.valid && last.time_step == k.time_step && last.memory == k.memory && same_options(last.options, opt) &&
+        last.band_omega == k.band_omega && same_matrices(last.K, k.K) && same_matrices(last.band_damping, k.band_damping)) {
+      StateSpaceFit fit = last.fit;
+      fit.reused = true;
+      return fit;
+    }
+  }
+  StateSpaceFit fit = compute_fit(k, opt);  // outside the lock: fits of other kernels run in parallel
+  const std::lock_guard<std::mutex> lock(last.mutex);
+  last.valid = true;
+  last.time_step = k.time_step;
+  last.memory = k.memory;
+  last.K = k.K;
+  last.band_damping = k.band_damping;
+  last.band_omega = k.band_omega;
+  last.options = opt;
+  last.fit = fit;
+  return fit;
+}
+
+namespace {
+
+StateSpaceFit compute_fit(const RetardationKernels& k, const StateSpaceOptions& opt) {
   if (k.n_samples() < 8)
     throw std::invalid_argument(fmt::format("timedomain: {} kernel samples for a state-space fit, expected ≥ 8", k.n_samples()));
   const int n = k.n_dofs(), N = k.n_samples();
@@ -311,8 +396,6 @@ StateSpaceFit fit_state_space(const RetardationKernels& k, const StateSpaceOptio
   }
   return fit;
 }
-
-namespace {
 
 // One step of the modes' lanes (state_space.hpp, StateSpaceMemory's private comment): per
 // group of 4 lanes P ← λ P + CΓ u, u = v(in) per lane, and the output's history Σ Re P.
