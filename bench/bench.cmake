@@ -8,9 +8,11 @@ target_link_libraries(bench_mbd PRIVATE abreast_mbd benchmark::benchmark)
 add_executable(bench_bem ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_bem.cpp)
 target_compile_options(bench_bem PRIVATE ${ABREAST_WARNINGS})
 target_link_libraries(bench_bem PRIVATE abreast_bem abreast_hydro benchmark::benchmark)
+target_include_directories(bench_bem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)  # reference/bodies.hpp
 add_executable(bench_bem_large ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_bem_large.cpp)
 target_compile_options(bench_bem_large PRIVATE ${ABREAST_WARNINGS})
 target_link_libraries(bench_bem_large PRIVATE abreast_bem benchmark::benchmark)
+target_include_directories(bench_bem_large PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/tests)  # reference/bodies.hpp
 add_executable(bench_finite_depth ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_finite_depth.cpp)
 target_compile_options(bench_finite_depth PRIVATE ${ABREAST_WARNINGS})
 target_link_libraries(bench_finite_depth PRIVATE abreast_green benchmark::benchmark)

@@ -16,6 +16,7 @@
 
 #include "bem/linalg.hpp"
 #include "bem/solver.hpp"
+#include "reference/bodies.hpp"
 #include "bem/symmetry.hpp"
 #include "mesh/generators.hpp"
 
@@ -37,13 +38,7 @@ void set_threads(int n) {
 // Hemisphere panel size giving about n panels (measured: 756 at 0.1, 1408 at 0.07).
 double hemisphere_panel_size(int n) { return 0.1 * std::sqrt(756.0 / n); }
 
-bem::Body body(std::string name, mesh::Mesh m, Eigen::Vector3d ref) {
-  bem::Body b;
-  b.name = std::move(name);
-  b.mesh = std::move(m);
-  b.reference_point = ref;
-  return b;
-}
+using test_support::make_body;
 
 void report(benchmark::State& state, const bem::SolveTimings& t, int n_panels) {
   state.counters["panels"] = n_panels;
@@ -128,7 +123,7 @@ void BM_FrequencyFull(benchmark::State& state) {
   opt.irregular_frequency_lid = state.range(2) != 0;
   const bool single = state.range(3) != 0;
   if (single) opt.precision = bem::Precision::single_precision;
-  const bem::Solver solver({body("hemisphere", hemisphere_with_about(n_target), Eigen::Vector3d::Zero())},
+  const bem::Solver solver({make_body("hemisphere", hemisphere_with_about(n_target), Eigen::Vector3d::Zero())},
                            bem::Environment{}, opt);
   const int n = solver.n_panels() + solver.n_lid_panels();
   bem::SolveTimings t;
@@ -161,7 +156,7 @@ void BM_HemisphereSymmetric(benchmark::State& state) {
   bem::SolverOptions opt;
   opt.irregular_frequency_lid = state.range(2) != 0;
   const bem::Solver solver(
-      {body("hemisphere", mesh::make_sphere(1.0, Eigen::Vector3d::Zero(), hemisphere_panel_size(int(state.range(0)))),
+      {make_body("hemisphere", mesh::make_sphere(1.0, Eigen::Vector3d::Zero(), hemisphere_panel_size(int(state.range(0)))),
             Eigen::Vector3d::Zero())},
       bem::Environment{}, opt);
   bem::SolveTimings t;
@@ -179,7 +174,7 @@ void BM_HemisphereDirect(benchmark::State& state) {
   opt.formulation = bem::Formulation::direct;
   opt.irregular_frequency_lid = state.range(0) != 0;
   const bem::Solver solver(
-      {body("hemisphere", mesh::make_sphere(1.0, Eigen::Vector3d::Zero(), hemisphere_panel_size(2000)),
+      {make_body("hemisphere", mesh::make_sphere(1.0, Eigen::Vector3d::Zero(), hemisphere_panel_size(2000)),
             Eigen::Vector3d::Zero())},
       bem::Environment{}, opt);
   bem::SolveTimings t;
@@ -201,8 +196,8 @@ void BM_TwoBarges(benchmark::State& state) {
   // here; below it a lid costs nothing: the hull-only solve, theory_bem.md §9).
   opt.lid_onset = 0.0;
   if (state.range(1) == 2) opt.damping_lids.push_back(bem::DampingLid{});
-  const bem::Solver solver({body("barge1", b.translated(Eigen::Vector3d(0, -0.36, 0)), Eigen::Vector3d(0, -0.36, 0)),
-                            body("barge2", b.translated(Eigen::Vector3d(0, 0.36, 0)), Eigen::Vector3d(0, 0.36, 0))},
+  const bem::Solver solver({make_body("barge1", b.translated(Eigen::Vector3d(0, -0.36, 0)), Eigen::Vector3d(0, -0.36, 0)),
+                            make_body("barge2", b.translated(Eigen::Vector3d(0, 0.36, 0)), Eigen::Vector3d(0, 0.36, 0))},
                            bem::Environment{}, opt);
   bem::SolveTimings t;
   const std::vector<double> headings{0.0, 0.5236, 1.0472, 1.5708};
@@ -234,14 +229,14 @@ void BM_AveragedNormal(benchmark::State& state) {
   std::vector<bem::Body> bodies;
   if (state.range(0) == 0) {
     opt.irregular_frequency_lid = false;
-    bodies = {body("box", mesh::make_box(1.0, 0.5, 0.3, 0.035).translated(Eigen::Vector3d(0.13, -0.71, 0)),
+    bodies = {make_body("box", mesh::make_box(1.0, 0.5, 0.3, 0.035).translated(Eigen::Vector3d(0.13, -0.71, 0)),
                    Eigen::Vector3d(0.13, -0.71, -0.05)),
-              body("cylinder", mesh::make_cylinder(0.3, 0.4, 0.035).translated(Eigen::Vector3d(0.37, 0.52, 0)),
+              make_body("cylinder", mesh::make_cylinder(0.3, 0.4, 0.035).translated(Eigen::Vector3d(0.37, 0.52, 0)),
                    Eigen::Vector3d(0.37, 0.52, -0.1))};
   } else {
     const mesh::Mesh b = mesh::make_box(2.47, 0.6, 0.1, state.range(0) == 1 ? 0.05 : 0.039);
-    bodies = {body("barge1", b.translated(Eigen::Vector3d(0, -0.36, 0)), Eigen::Vector3d(0, -0.36, 0)),
-              body("barge2", b.translated(Eigen::Vector3d(0, 0.36, 0)), Eigen::Vector3d(0, 0.36, 0))};
+    bodies = {make_body("barge1", b.translated(Eigen::Vector3d(0, -0.36, 0)), Eigen::Vector3d(0, -0.36, 0)),
+              make_body("barge2", b.translated(Eigen::Vector3d(0, 0.36, 0)), Eigen::Vector3d(0, 0.36, 0))};
   }
   const auto t0 = std::chrono::steady_clock::now();
   const double c0 = thread_cpu_s();

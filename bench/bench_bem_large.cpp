@@ -39,23 +39,18 @@
 #include "bem/fast_solve.hpp"
 #include "bem/linalg.hpp"
 #include "bem/solver.hpp"
+#include "reference/bodies.hpp"
 #include "mesh/generators.hpp"
 
 namespace {
 
 using namespace abreast;
 
-bem::Body body(std::string name, mesh::Mesh m, Eigen::Vector3d ref) {
-  bem::Body b;
-  b.name = std::move(name);
-  b.mesh = std::move(m);
-  b.reference_point = ref;
-  return b;
-}
+using test_support::make_body;
 
 std::vector<bem::Body> two_unequal_boxes(double h) {
-  return {body("A", mesh::make_box(6.0, 1.2, 0.4, h), Eigen::Vector3d::Zero()),
-          body("B", mesh::make_box(4.0, 0.9, 0.3, h).translated({0.8, 1.6, 0.0}), Eigen::Vector3d(0.8, 1.6, 0.0))};
+  return {make_body("A", mesh::make_box(6.0, 1.2, 0.4, h), Eigen::Vector3d::Zero()),
+          make_body("B", mesh::make_box(4.0, 0.9, 0.3, h).translated({0.8, 1.6, 0.0}), Eigen::Vector3d(0.8, 1.6, 0.0))};
 }
 
 int unknowns(double h) {

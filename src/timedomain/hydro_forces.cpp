@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <stdexcept>
 #include <utility>
 
@@ -283,43 +284,46 @@ bool PhasorCache::update(double t) {
 
 WaveExcitationForce::WaveExcitationForce(std::string name, std::vector<int> bodies, std::vector<double> omega,
                                          Eigen::MatrixXcd H, double ramp)
-    : TimeLoad(std::move(name), std::move(bodies)), omega_(std::move(omega)), Hre_(H.real().transpose()),
-      Him_(H.imag().transpose()), ramp_(ramp), phasors_(omega_) {
-  const int n = static_cast<int>(Hre_.rows()), nc = static_cast<int>(Hre_.cols());
+    : TimeLoad(std::move(name), std::move(bodies)), omega_(std::move(omega)), components_(static_cast<int>(H.rows())),
+      ramp_(ramp), phasors_(omega_) {
+  const int n = static_cast<int>(H.cols());
   F_.setZero(n);
   for (int k = 0; k < chunks(n); ++k) {
     const int rows = chunk_rows(n, k), width = 4 * chunk_lanes(rows);
-    for (int i = 0; i < nc; ++i)
+    for (int i = 0; i < components_; ++i)
       for (int r = 0; r < width; ++r) {
-        wre_.push_back(r < rows ? Hre_(kChunkRows * k + r, i) : 0.0);
-        wim_.push_back(r < rows ? Him_(kChunkRows * k + r, i) : 0.0);
+        const std::complex<double> h = r < rows ? H(i, kChunkRows * k + r) : 0.0;
+        wre_.push_back(h.real());
+        wim_.push_back(h.imag());
       }
   }
 }
 
 void WaveExcitationForce::validate(int n_bodies) const {
   validate_distinct_moving_bodies(n_bodies);
-  if (Hre_.rows() != static_cast<Eigen::Index>(6 * bodies().size()) || Hre_.cols() != static_cast<Eigen::Index>(omega_.size()))
+  if (F_.size() != static_cast<Eigen::Index>(6 * bodies().size()) || components_ != static_cast<int>(omega_.size()))
     throw std::invalid_argument(fmt::format("force '{}': {} × {} excitation for {} bodies and {} components", name(),
-                                            Hre_.cols(), Hre_.rows(), bodies().size(), omega_.size()));
-  if (!Hre_.allFinite() || !Him_.allFinite() || !(ramp_ >= 0) || !std::isfinite(ramp_))
+                                            components_, F_.size(), bodies().size(), omega_.size()));
+  const auto finite = [](const std::vector<double>& w) {
+    return std::all_of(w.begin(), w.end(), [](double x) { return std::isfinite(x); });
+  };
+  if (!finite(wre_) || !finite(wim_) || !(ramp_ >= 0) || !std::isfinite(ramp_))
     throw std::invalid_argument(fmt::format("force '{}': excitation and ramp must be finite (ramp ≥ 0)", name()));
 }
 
 void WaveExcitationForce::evaluate(double t) const {
   if (!phasors_.update(t) && cached_) return;
-  // Re{H e^{−iωt}} = Hre cos ωt + Him sin ωt, per chunk of DOFs.
+  // Re{H e^{−iωt}} = Hre cos ωt + Him sin ωt, per chunk of DOFs (validate(): components_ = ω's).
   const int n = static_cast<int>(F_.size());
-  const int nc = static_cast<int>(std::min<std::size_t>(omega_.size(), static_cast<std::size_t>(Hre_.cols())));  // validate(): equal
   const double r = ramp_factor(t, ramp_);
   std::size_t offset = 0;
   for (int k = 0; k < chunks(n); ++k) {
     const int rows = chunk_rows(n, k), lanes_k = chunk_lanes(rows);
     double x[kChunkRows], y[kChunkRows];
-    two_sums(lanes_k, nc, wre_.data() + offset, wim_.data() + offset, phasors_.cos().data(), phasors_.sin().data(), x,
-             y);
+    two_sums(lanes_k, components_, wre_.data() + offset, wim_.data() + offset, phasors_.cos().data(),
+             phasors_.sin().data(), x, y);
     for (int j = 0; j < rows; ++j) F_[kChunkRows * k + j] = r * (x[j] + y[j]);
-    offset += static_cast<std::size_t>(4 * lanes_k) * static_cast<std::size_t>(Hre_.cols());
+    offset += static_cast<std::size_t>(4 * lanes_k) * static_cast<std::size_t>(components_);
   }
   cached_ = true;
 }

@@ -158,9 +158,9 @@ class WaveExcitationForce final : public TimeLoad {
  private:
   void evaluate(double t) const override;  // into F_ (cached per t: F_ is the force at phasors_.time())
   std::vector<double> omega_;
-  Eigen::MatrixXd Hre_, Him_;  // n × components
-  // The same in lanes (lanes.hpp) for the sum: per chunk of ≤ 12 DOFs, per component its DOFs
-  // padded to a multiple of 4 (hydro_forces.cpp).
+  int components_;  // rows of H
+  // Re H and Im H in lanes (lanes.hpp) for the sum: per chunk of ≤ 12 DOFs, per component its
+  // DOFs padded to a multiple of 4 (hydro_forces.cpp); n = F_.size().
   std::vector<double> wre_, wim_;
   double ramp_;
   mutable PhasorCache phasors_;

@@ -225,22 +225,6 @@ Eigen::MatrixXd StateSpaceFit::kernel(double t) const {
 
 namespace {
 
-// The last fit and what it was made from (state_space.hpp, fit_state_space): the fit reads
-// only these members of the kernels, and every option.
-struct LastFit {
-  std::mutex mutex;
-  bool valid = false;
-  double time_step = 0, memory = 0;
-  std::vector<Eigen::MatrixXd> K, band_damping;
-  std::vector<double> band_omega;
-  StateSpaceOptions options;
-  StateSpaceFit fit;
-};
-LastFit& last_fit() {
-  static LastFit last;
-  return last;
-}
-
 bool same_options(const StateSpaceOptions& a, const StateSpaceOptions& b) {
   return a.tolerance == b.tolerance && a.max_order == b.max_order && a.fit_samples == b.fit_samples &&
          a.negligible == b.negligible && a.passivity_tolerance == b.passivity_tolerance &&
@@ -254,6 +238,36 @@ bool same_matrices(const std::vector<Eigen::MatrixXd>& a, const std::vector<Eige
   return true;
 }
 
+// What a fit reads (state_space.hpp, fit_state_space): these members of the kernels, and every
+// option; equal inputs give the same fit.
+struct FitInputs {
+  double time_step = 0, memory = 0;
+  std::vector<Eigen::MatrixXd> K, band_damping;
+  std::vector<double> band_omega;
+  StateSpaceOptions options;
+
+  FitInputs() = default;
+  FitInputs(const RetardationKernels& k, const StateSpaceOptions& o)
+      : time_step(k.time_step), memory(k.memory), K(k.K), band_damping(k.band_damping), band_omega(k.band_omega),
+        options(o) {}
+  bool same(const RetardationKernels& k, const StateSpaceOptions& o) const {
+    return time_step == k.time_step && memory == k.memory && same_options(options, o) && band_omega == k.band_omega &&
+           same_matrices(K, k.K) && same_matrices(band_damping, k.band_damping);
+  }
+};
+
+// The last fit and what it was made from.
+struct LastFit {
+  std::mutex mutex;
+  bool valid = false;
+  FitInputs inputs;
+  StateSpaceFit fit;
+};
+LastFit& last_fit() {
+  static LastFit last;
+  return last;
+}
+
 StateSpaceFit compute_fit(const RetardationKernels& k, const StateSpaceOptions& opt);
 
 }  // namespace
@@ -263,22 +277,17 @@ StateSpaceFit fit_state_space(const RetardationKernels& k, const StateSpaceOptio
   LastFit& last = last_fit();
   {
     const std::lock_guard<std::mutex> lock(last.mutex);
-    if (last.valid && last.time_step == k.time_step && last.memory == k.memory && same_options(last.options, opt) &&
-        last.band_omega == k.band_omega && same_matrices(last.K, k.K) && same_matrices(last.band_damping, k.band_damping)) {
+    if (last.valid && last.inputs.same(k, opt)) {
       StateSpaceFit fit = last.fit;
       fit.reused = true;
       return fit;
     }
   }
   StateSpaceFit fit = compute_fit(k, opt);  // outside the lock: fits of other kernels run in parallel
+  FitInputs inputs(k, opt);
   const std::lock_guard<std::mutex> lock(last.mutex);
   last.valid = true;
-  last.time_step = k.time_step;
-  last.memory = k.memory;
-  last.K = k.K;
-  last.band_damping = k.band_damping;
-  last.band_omega = k.band_omega;
-  last.options = opt;
+  last.inputs = std::move(inputs);
   last.fit = fit;
   return fit;
 }
