@@ -13,8 +13,9 @@
 # DEMO_REUSE=1 skips the solves when OUT_DIR already holds the three results files.
 # Then the reference job (examples/offloading/, docs/offloading.md): the FLNG on 8 chains and
 # the LNG carrier alongside on hawsers and fenders, 4 loading arms, JONSWAP Hs 2.5 m, Tp 10 s,
-# on the coarse panels: the BEM of both hulls (built into OUT_DIR/offloading, reused on a
-# re-run), the static equilibrium, a 20-minute record (DEMO_DURATION seconds), its key answers
+# on the coarse panels: the BEM database of both hulls (the committed bem_coarse.nc, copied
+# with the case and reused: its inputs digest matches; rebuilding it takes about 4 minutes),
+# the static equilibrium, a 20-minute record (DEMO_DURATION seconds), its key answers
 # and the HTML report OUT_DIR/offloading/report.html.
 set -euo pipefail
 ABREAST=${1:-build/abreast}
@@ -135,10 +136,10 @@ step "figures plain vs damped (abreast_plot.py --compare)" \
   "$PYTHON" "$HERE/scripts/abreast_plot.py" "$OUT/two_barges_fixed.nc" --compare "$OUT/two_barges_fixed_damped.nc" \
   --compare-label "damping lid eps 0.02" -o "$OUT/figures_damping"
 
-# The reference job: the case copied to OUT/offloading so the database is built (once) there.
+# The reference job: the case and its committed database copied to OUT/offloading (reused there).
 mkdir -p "$OUT/offloading"
-cp "$HERE"/examples/offloading/*.yaml "$OUT/offloading/"
-step "reference job: BEM, equilibrium, ${DEMO_DURATION:-1200} s of JONSWAP sea (examples/offloading)" \
+cp "$HERE"/examples/offloading/*.yaml "$HERE"/examples/offloading/bem_coarse.nc "$OUT/offloading/"
+step "reference job: database (reused), equilibrium, ${DEMO_DURATION:-1200} s of JONSWAP sea (examples/offloading)" \
   "$ABREAST" simulate "$OUT/offloading/offloading.yaml" -o "$OUT/offloading/run.nc" \
   --set simulation.duration="${DEMO_DURATION:-1200}"
 step "reference job: report (abreast report)" \

@@ -19,6 +19,10 @@ hydrodynamics:
   case: bem_coarse.yaml
   database: bem_coarse.nc
   radiation: convolution
+  # The gap's resonances (near 0.75 rad/s, damped by the lid's epsilon 0.02) ring for minutes:
+  # K(t) cut at 200 s or 251 s leaves the time domain's A(w), B(w) 5 % or 2.5 % off the
+  # database's at the RAO; at 400 s within 1.5 % (docs/offloading.md "Linearity").
+  memory: 400.0
 bodies:
   - name: flng                      # mass, inertia, COG: the loading condition (as the database's), following the transfer
     hydrodynamic_body: flng

@@ -15,17 +15,21 @@
 // Frequency domain: hydro::solve_motion with M the database's inertia (mass: displaced — the
 // run's bodies take it, timedomain::database_rigid_mass), C the database's hydrostatics, C_ext
 // the linearisation, B_ext the bodies' viscous_damping (linear), F = FK + diffraction at the
-// database's ω (0.6 and 0.8 rad/s are on its grid: no interpolation on either side) and 165°;
-// the radiation A(ω), B(ω) the time domain represents — A∞ − (1/ω)∫K sin ωt dt, ∫K cos ωt dt
-// (as tests/timedomain/test_floating_coupling.cpp) — so that what is compared is the
-// connections; with the database's own A(ω), B(ω) (printed) the coarse database's radiation
-// itself differs from what the kernels represent (docs/offloading.md "Linearity": up to 30 %
-// of the carrier's sway row of A at 0.8 rad/s, Ogilvie's A∞ spread 6.1 across the band).
-// Asserted per ship, per kind (translations, rotations): DOFs at or above kSmall = 5 % of the
-// largest of their kind on that ship within 3 % in amplitude (the tolerance) and 0.03 rad
-// in phase; the others |X_TD − X_FD| ≤ 3 % of that largest. At 0.6 rad/s the connections
-// matter: with C_ext = 0 some judged DOF misses the run by more than 3 % (asserted). The wave
-// is small: the fenders stay in contact, the hawsers taut (asserted over the whole record).
+// database's ω (0.6 and 0.8 rad/s are on its grid: no interpolation on either side) and 165°,
+// and two radiations, each asserted: (1) the database's own A(ω), B(ω) (the reference);
+// (2) the radiation the time domain represents — A∞ − (1/ω)∫K sin ωt dt, ∫K cos ωt dt (as
+// tests/timedomain/test_floating_coupling.cpp) — which isolates the connections from the
+// database's consistency. The two agree because the database is Kramers–Kronig consistent with
+// the 400 s memory (examples/offloading/bem_coarse.yaml: the gap's resonances near 0.75 rad/s
+// resolved by a 0.00625 rad/s step, lids at full strength; docs/offloading.md "Linearity":
+// the database of before, 0.1–1.2 rad/s every 0.05 with a 63 s memory, missed its own A, B by
+// 20 % and 185 % in the carrier's sway).
+// Asserted per ship, per kind (translations, rotations), against each reference Y: DOFs at or
+// above kSmall = 5 % of the largest |Y| of their kind on that ship within 3 % in amplitude (the
+// issue's tolerance) and 0.03 rad in phase; the others |X_TD − Y| ≤ 3 % of that largest. At
+// 0.6 rad/s the connections matter: with C_ext = 0 some judged DOF misses the run by more than
+// 3 % (asserted). The wave is small: the fenders stay in contact, the hawsers taut (asserted
+// over the whole record).
 // Linearisation checked independently: the fenders' sway stiffness on the carrier against
 // 4 k n_y² (k = 1.2e6 N/m, the first slope of their curve, n the FLNG's plane normal at rest),
 // and the lines' translational block on the FLNG against the analytic stiffness of the elastic
@@ -199,8 +203,36 @@ void linearity(double omega, bool connections_matter) {
   m0.external_stiffness.setZero();
   const Eigen::MatrixXcd X0 = abreast::hydro::solve_motion(m0, omega, Ak, Bk, F).rao;
 
+  // Judged against each reference RAO Y (the kernels' X and the database's Xdb), per ship and
+  // kind, the kind's largest |Y| setting which DOFs are judged relatively.
   const std::size_t nb = r.bodies.size();
-  double worst = 0, worst_phase = 0, worst_without = 0, worst_db = 0;
+  struct Worst {
+    double amplitude = 0, phase = 0;
+  };
+  auto judge = [&](const Eigen::MatrixXcd& Y, const char* against) {
+    Worst wst;
+    for (const auto& b : sc.floating->bodies) {
+      double largest[2] = {0, 0};
+      for (int k = 0; k < 6; ++k) largest[k / 3] = std::max(largest[k / 3], std::abs(Y(0, 6 * b.database_body + k)));
+      for (int k = 0; k < 6; ++k) {
+        const int i = 6 * b.database_body + k;
+        const std::size_t col = static_cast<std::size_t>(b.model_body) * 6 + static_cast<std::size_t>(k);
+        const cd td = harmonic(r, nb, col, omega, kFitFrom) / kAmplitude, fd = Y(0, i);
+        const std::string where = fmt::format("ω = {} {} against {}", omega, db.dof_names[static_cast<std::size_t>(i)], against);
+        if (std::abs(fd) < kSmall * largest[k / 3]) {
+          EXPECT_LE(std::abs(td - fd), kTolerance * largest[k / 3]) << where << ": TD " << td << " FD " << fd;
+          continue;
+        }
+        const double da = std::abs(td) / std::abs(fd) - 1, dp = std::arg(td / fd);
+        EXPECT_LE(std::abs(da), kTolerance) << where << ": |TD| " << std::abs(td) << " |FD| " << std::abs(fd);
+        EXPECT_LE(std::abs(dp), kPhaseTolerance) << where << ": phase difference " << dp;
+        wst.amplitude = std::max(wst.amplitude, std::abs(da));
+        wst.phase = std::max(wst.phase, std::abs(dp));
+      }
+    }
+    return wst;
+  };
+  double worst_without = 0;
   for (const auto& b : sc.floating->bodies) {
     double largest[2] = {0, 0};
     for (int k = 0; k < 6; ++k) largest[k / 3] = std::max(largest[k / 3], std::abs(X(0, 6 * b.database_body + k)));
@@ -213,25 +245,17 @@ void linearity(double omega, bool connections_matter) {
       const double rel = std::abs(fd) / largest[k / 3];
       const double da = std::abs(td) / std::abs(fd) - 1, dp = std::arg(td / fd);
       const double d0 = std::abs(td) / std::abs(X0(0, i)) - 1, ddb = std::abs(td) / std::abs(Xdb(0, i)) - 1;
-      const std::string where = fmt::format("ω = {} {}", omega, db.dof_names[static_cast<std::size_t>(i)]);
       std::printf("w %.2f %-12s |X_FD| %.4g (%.3f of kind max) |X_TD| %.4g: %+.3f %% %+.4f rad (last half %+.3f %%); "
-                  "without C_ext %+.2f %%; vs database A, B %+.2f %% %+.3f rad\n",
+                  "without C_ext %+.2f %%; vs database A, B %+.2f %% %+.4f rad\n",
                   omega, db.dof_names[static_cast<std::size_t>(i)].c_str(), std::abs(fd), rel, std::abs(td), 100 * da, dp,
                   100 * (std::abs(td2) / std::abs(fd) - 1), 100 * d0, 100 * ddb, std::arg(td / Xdb(0, i)));
-      if (rel < kSmall) {
-        EXPECT_LE(std::abs(td - fd), kTolerance * largest[k / 3]) << where << ": TD " << td << " FD " << fd;
-        continue;
-      }
-      EXPECT_LE(std::abs(da), kTolerance) << where << ": |TD| " << std::abs(td) << " |FD| " << std::abs(fd);
-      EXPECT_LE(std::abs(dp), kPhaseTolerance) << where << ": phase difference " << dp;
-      worst = std::max(worst, std::abs(da));
-      worst_phase = std::max(worst_phase, std::abs(dp));
-      worst_without = std::max(worst_without, std::abs(d0));
-      worst_db = std::max(worst_db, std::abs(ddb));
+      if (rel >= kSmall) worst_without = std::max(worst_without, std::abs(d0));
     }
   }
-  std::printf("w %.2f: worst %.3g %% / %.3g rad; with C_ext = 0 worst %.3g %%; against the database's A(w), B(w) worst %.3g %%\n",
-              omega, 100 * worst, worst_phase, 100 * worst_without, 100 * worst_db);
+  const Worst wk = judge(X, "the kernels' A, B"), wdb = judge(Xdb, "the database's A(ω), B(ω)");
+  std::printf("w %.2f: worst %.3g %% / %.3g rad (kernels' A, B); %.3g %% / %.3g rad (database's A(w), B(w)); "
+              "with C_ext = 0 worst %.3g %%\n",
+              omega, 100 * wk.amplitude, wk.phase, 100 * wdb.amplitude, wdb.phase, 100 * worst_without);
   // Where the connections matter, without them some judged DOF misses the run by more than the tolerance.
   if (connections_matter) {
     EXPECT_GT(worst_without, kTolerance);
