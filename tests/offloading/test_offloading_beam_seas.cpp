@@ -3,7 +3,7 @@
 // examples/offloading/offloading.yaml run from the library with --set overrides: heading 90°,
 // a short-crested sea (cos-2s spreading, s = 10, 11 directions: at 90° the coarse database's
 // headings 0–180° allow s ≥ 8.2; a long-crested beam sea barely yaws the fore-aft symmetric
-// hulls), seed 1, 600 s after the equilibrium (about 11 s of CPU).
+// hulls), seed 1, 600 s after the equilibrium (about 22 s of CPU with the example's 400 s radiation memory).
 // Kinematics (exact for rigid ships): the arms stand at x_k = −7.5, −2.5, 2.5, 7.5 m on both
 // ships (arm1 aft … arm4 forward). In the FLNG's axes the manifold of arm k moves relative to
 // its riser foot by d_k = d_0 + x_k (R₁ᵀR₂ − I) x̂ — affine in x_k — i.e. to first order by
@@ -24,7 +24,7 @@
 //   (−12.0 kN·m/m) equals the statics' within 3 %. Measured over fifteen 600 s windows
 //   (headings 75°, 90°, 105° with s = 13, 10, 13, seed 1; 90° seed 2; 90° long-crested; three
 //   windows each of 1800 s runs): 0.976–1.009 for every one of these loads (this run:
-//   0.993–0.996). The spread is the fit's sampling scatter over ~600 s of a relative yaw whose
+//   0.994–0.997). The spread is the fit's sampling scatter over ~600 s of a relative yaw whose
 //   energy is near 0.2 rad/s (about ±1.5 %) about a bias of about −1 % (not the pose: the
 //   statics at the settled pose instead of the t = 0 one move ∂F_y/∂y by +0.5 %, the wrong
 //   way); 3 % holds the worst window (−2.4 %) with a quarter to spare.

@@ -35,12 +35,15 @@
 // and the lines' translational block on the FLNG against the analytic stiffness of the elastic
 // catenary (the implicit derivative of Jonkman's grounded form, catenary.hpp, plus H/X
 // transversally) at each line's settled geometry.
-// Measured: ω = 0.6: worst 1.15 % (FLNG roll and yaw) / 0.016 rad (carrier yaw); without C_ext
-// 17 % (FLNG roll), 15 % (carrier yaw); against the database's A, B 20 % (carrier sway).
-// ω = 0.8: worst 0.59 % / 0.006 rad; without C_ext 2.8 %; against the database's A, B 185 %
-// (carrier sway, 7 % of its kind), 33 % (FLNG roll). Fenders 2.3e-12, lines 7.7e-10.
-// CPU: about 13 s per frequency (the equilibrium most of it); the 0.6 run also carries the checks
-// of the linearisation (one ctest process per test).
+// Measured (2026-12-25, the committed database): ω = 0.6: against the database's A, B worst
+// 2.08 % (FLNG roll) / 0.009 rad; against the kernels' 0.88 % (FLNG yaw) / 0.014 rad (FLNG
+// pitch); without C_ext 16.6 % (FLNG roll). ω = 0.8: database 1.12 % (FLNG roll) / 0.026 rad
+// (FLNG yaw: the tightest margin), kernels 0.80 % (FLNG pitch) / 0.008 rad; without C_ext
+// 1.5 %. On the database of before (63 s memory): kernels 1.15 % / 0.59 %, database 20 % /
+// 185 % (carrier sway). Fenders 2.3e-12, lines 8.1e-10.
+// CPU: about 23 s per frequency on the loaded VM (45 s for the two; the equilibrium's
+// relaxation and the run both step the 400 s radiation memory; 13 s with the 63 s one); the
+// 0.6 run also carries the checks of the linearisation (one ctest process per test).
 #include <algorithm>
 #include <cmath>
 #include <complex>

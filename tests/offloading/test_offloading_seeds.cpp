@@ -24,25 +24,27 @@
 // NOT MET, reported (printed, docs/offloading.md): the slow-drift answers. The mean of the
 // gap widths was asserted too until the reference job took its masses, inertia and tank free
 // surfaces from its loading condition (2026-12-25): since then the midship gap's mean scatters
-// 1.92 times its predicted standard error (outside 1.66), and the arms' y-forces, which follow
-// the gap, 1.8–1.9 times: the carrier's sway against the fenders and hawsers is a slow-drift
+// 1.92 times its predicted standard error (outside 1.66; 2.17 on the database consistent with
+// its own A, B, 400 s memory, docs/offloading.md "Linearity"), and the arms' y-forces, which
+// follow the gap, 1.8–1.9 times (2.0–2.2): the carrier's sway against the fenders and hawsers is a slow-drift
 // response, and its spectrum is not flat over [0, ω_K]: with K = 4 and 2 the midship mean's ρ
-// is 1.82 and 1.47 (it falls as the band narrows); the aft and forward gaps, where the relative
-// yaw (a wave-frequency motion) adds ±90 m × ψ, have ρ 1.05 and 1.22 (mean), 1.01 and 1.46 (std).
+// is 1.82 and 1.47 (2.22 and 1.94; it falls as the band narrows); the aft and forward gaps, where the relative
+// yaw (a wave-frequency motion) adds ±90 m × ψ, have ρ 1.05 and 1.22 (mean), 1.01 and 1.46 (std) (1.15 and 1.44, 1.67 and 1.49).
 // The std of the slow-drift answers — the
-// gap widths (ρ 2.2–2.6), the ships' sway (2.2–3.0) and yaw, the fenders (1.8–2.3, which are
+// gap widths (ρ 2.2–2.6; midship 4.2 now), the ships' sway (2.2–3.0; 2.5–3.6) and yaw, the fenders (1.8–2.3, which are
 // also one-sided contact loads, far from Gaussian) — scatters more than predicted: their
 // (x − x̄)² has the envelope of the slow-drift resonance, whose correlation time is not short
 // against T/K = 71 s, so its spectrum falls across [0, ω_K] and the average underestimates it;
 // with K = 4 and 2 the gap widths' ρ falls to 1.8 and 1.5 (printed). A 3-hour record has
 // T/K = 1350 s. And the means of the FLNG's surge and of the line tensions scatter far less
-// than predicted (ρ 0.1–0.5): the FLNG's slow surge resonance (a period of about 240 s seen in
+// than predicted (ρ 0.1–0.5; 0.28–0.55): the FLNG's slow surge resonance (a period of about 240 s seen in
 // the records, ω ≈ 0.026 rad/s, lightly damped, in a different phase seed to seed) lies inside
 // [0, ω_K] (ω_2 = 0.022, ω_3 = 0.033 rad/s), where the estimator takes the spectrum for flat,
 // while the mean of a resonant narrow-band record scatters by its much smaller f(0) and edge
 // effect: the estimate is high.
 // Measured: the ratios are printed for every answer (ρ of the asserted ones: see the report
-// in docs/offloading.md). CPU: about 40 s (10 runs of 3 s, the relaxation 10 s once).
+// in docs/offloading.md). CPU: about 40 s with a 63 s radiation memory (10 runs of 3 s, the
+// relaxation 10 s once); 64 s with the example's 400 s (measured on the loaded VM).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
