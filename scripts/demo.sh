@@ -14,7 +14,7 @@
 # Then the reference job (examples/offloading/, docs/offloading.md): the FLNG on 8 chains and
 # the LNG carrier alongside on hawsers and fenders, 4 loading arms, JONSWAP Hs 2.5 m, Tp 10 s,
 # on the coarse panels: the BEM database of both hulls (the committed bem_coarse.nc, copied
-# with the case and reused: its inputs digest matches; rebuilding it takes about 4 minutes),
+# with the case and reused: its inputs digest matches; rebuilding it takes about 2 minutes of CPU),
 # the static equilibrium, a 20-minute record (DEMO_DURATION seconds), its key answers
 # and the HTML report OUT_DIR/offloading/report.html.
 set -euo pipefail

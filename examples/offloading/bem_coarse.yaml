@@ -2,7 +2,7 @@
 # FLNG and LNG carrier side by side, the carrier to port of the FLNG, a 4.5 m gap.
 # Every number and its source: docs/offloading.md ("Panels", "Linearity"). Production mesh: bem.yaml.
 # Built by `abreast simulate examples/offloading/offloading.yaml` when bem_coarse.nc is missing
-# or its inputs_digest differs (about 4 minutes on the 2 cores; committed, so the tests need no BEM).
+# or its inputs_digest differs (145 s of CPU, 8 min wall on the loaded 2-core VM; committed, so the tests need no BEM).
 # What makes its A(w) the one its own B(w) implies (Kramers-Kronig; the time domain's
 # A_inf - (1/w) int K sin wt dt, with the 400 s memory of offloading.yaml): the gap's resonances
 # near 0.75 rad/s resolved by a 0.00625 rad/s step, a first frequency of 0.025 rad/s, and the
