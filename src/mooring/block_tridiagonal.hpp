@@ -23,6 +23,7 @@ namespace abreast::mooring {
 class BlockTridiagonalSpd {
  public:
   using Block = Eigen::Matrix<double, 6, 6>;
+  using Vec6 = Eigen::Matrix<double, 6, 1>;
   /// n × n (a multiple of 6) with the block-tridiagonal pattern.
   void resize(int n);
   int size() const { return n_; }
@@ -49,10 +50,16 @@ class BlockTridiagonalSpd {
   bool factorize();
   /// Solves A X = B in place for nrhs columns (B n × nrhs, column-major) after factorize().
   void solve(double* b, int nrhs = 1) const;
+  /// x = A⁻¹ b for b zero except in its last block, b_last (x: length n), after factorize():
+  /// the forward sweep is one block, the backward sweep as solve().
+  void solve_last(const Vec6& b_last, double* x) const;
+  /// The last diagonal block of A⁻¹, after factorize().
+  Block inverse_last_block() const;
 
  private:
   int n_ = 0, nb_ = 0;
-  std::vector<Block> D_, E_;  // D_: then L_i⁻¹ (lower, zeros above); E_: then F_i
+  void backward(double* x) const;  // Lᵀ x = y in place
+  std::vector<Block> D_, E_;  // D_: then X_i = L_i⁻ᵀ (upper, exact zeros below); E_: then F_i
 };
 
 }  // namespace abreast::mooring

@@ -356,7 +356,8 @@ void MooringLine::setup(const mbd::ForceState& s0, double h) {
   fixed_value_.setZero(static_cast<Eigen::Index>(fixed_.size()));
   fixed_rows_.setZero(n, static_cast<Eigen::Index>(fixed_.size()));
   A_.resize(n);
-  rhs_.setZero(n, 4);
+  rhs_.setZero(n);
+  dv_.setZero(n);
   rhs_before_.setZero(n);
   vstar_.setZero(n);
   vplus_.setZero(n);
@@ -376,14 +377,33 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
   // the seabed rows of the element's contact points, friction.
   A_ = mass_;
   if (settle_alpha_ > 0.0) A_.scale(1.0 + h * settle_alpha_);  // the settle's damping α M v⁺
-  mass_.multiply(v_.data(), rhs_.col(0).data());
-  auto rhs = rhs_.col(0);
+  mass_.multiply(v_.data(), rhs_.data());
+  Eigen::VectorXd& rhs = rhs_;
   rhs += h * f_grav_;
   const Seabed& bed = spec_.seabed;
   ancf::Mat12 K;
   ancf::Vec12 b;
-  // A compliant row into the local block: K += gᵀ Σ⁻¹ g, b += gᵀ Σ⁻¹ r (r: SPOOK's right-hand
-  // side of the row); `local` is the row's first coordinate within the element.
+  using Mat3 = Eigen::Matrix3d;
+  // K_ac += P_ac B for the lower 3 × 3 blocks (c ≤ a) of the element's 4 node vectors: every
+  // term of the element's block is a scalar pattern over the Hermite weights times a 3 × 3
+  // matrix (the rows' gradients are w ⊗ u), and only the lower triangle is read
+  // (BlockTridiagonalSpd::add_lower_block).
+  auto add_blocks = [&](const ancf::Weights& w, double scale, const Mat3& B) {
+    for (int a = 0; a < 4; ++a) {
+      const double wa = scale * w[static_cast<std::size_t>(a)];
+      for (int c = 0; c <= a; ++c) K.block<3, 3>(3 * a, 3 * c) += (wa * w[static_cast<std::size_t>(c)]) * B;
+    }
+  };
+  // A compliant row of gradient w ⊗ u (gv = its ġ now): its right-hand side r = −a g + Υ ġ −
+  // δ/h, b += Σ⁻¹ r (w ⊗ u); returns Σ⁻¹ for its block Σ⁻¹ (w wᵀ) ⊗ (u uᵀ).
+  auto kron_row = [&](Row& row, double gv, double defect, const ancf::Weights& w, const Vec3& u) {
+    row.rhs = -row.a * row.g + row.upsilon * gv - defect / h;
+    const double inv = 1.0 / row.sigma;
+    for (int a = 0; a < 4; ++a) b.segment<3>(3 * a) += (inv * row.rhs * w[static_cast<std::size_t>(a)]) * u;
+    return inv;
+  };
+  // A general compliant row into the local block: K += gᵀ Σ⁻¹ g, b += gᵀ Σ⁻¹ r; `local` is
+  // the row's first coordinate within the element.
   auto add_row = [&](Row& row, double defect, int local) {
     const double gv = row.grad.head(row.width).dot(v_.segment(row.offset, row.width));
     row.rhs = -row.a * row.g + row.upsilon * gv - defect / h;
@@ -397,6 +417,7 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
       b.segment<3>(local) += (inv * row.rhs) * g3;
     }
   };
+  const Mat3 nnT = bed.normal * bed.normal.transpose();
   std::size_t ia = 0, ib = 0, ip = 0;
   ancf::Vec12 e_pred;
   Eigen::Matrix<double, 3, 12> jac, jac_pred;
@@ -406,43 +427,9 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
     const double* ev = v_.data() + el.first;
     K.setZero();
     b.setZero();
-    // Added mass and drag at the Gauss points: (M_a + h C) on v⁺, M_a v + h C u_c on the
-    // right (added-mass momentum, the current's drag).
     const bool added = t.Ca > 0.0 || t.Ca_axial > 0.0;
     const bool drag = t.Cd > 0.0 || t.Cd_axial > 0.0;
-    if (added || drag) {
-      const double area = 0.25 * kPi * t.diameter * t.diameter;
-      for (int g = 0; g < quad_.n; ++g) {
-        const double xi = quad_.xi[static_cast<std::size_t>(g)], wl = quad_.w[static_cast<std::size_t>(g)] * el.L;
-        const ancf::Weights sh = ancf::shape(xi, el.L), d1 = ancf::shape_d1(xi, el.L);
-        const Vec3 r = ancf::combine(sh, e), rp = ancf::combine(d1, e), rdot = ancf::combine(sh, ev);
-        const Vec3 tt = rp.normalized();
-        const Eigen::Matrix3d P_t = tt * tt.transpose(), P_n = Eigen::Matrix3d::Identity() - P_t;
-        Eigen::Matrix3d D = Eigen::Matrix3d::Zero();
-        Vec3 f = Vec3::Zero();
-        if (added) {
-          const Eigen::Matrix3d Ma = spec_.rho * area * (t.Ca * P_n + t.Ca_axial * P_t);  // per length
-          D += Ma;
-          f += Ma * rdot;
-        }
-        if (drag) {
-          const Vec3 uc = spec_.current.at(r.z());
-          const Vec3 u = uc - rdot;
-          const Vec3 u_t = P_t * u, u_n = u - u_t;
-          const double c_n = 0.5 * spec_.rho * t.diameter * t.Cd * u_n.norm();
-          const double c_t = 0.5 * spec_.rho * kPi * t.diameter * t.Cd_axial * u_t.norm();
-          const Eigen::Matrix3d C = c_n * P_n + c_t * P_t;  // secant damping per length
-          D += h * C;
-          f += h * (C * uc);
-        }
-        for (int a = 0; a < 4; ++a) {
-          for (int c = 0; c <= a; ++c)
-            K.block<3, 3>(3 * a, 3 * c) += (wl * sh[static_cast<std::size_t>(a)] * sh[static_cast<std::size_t>(c)]) * D;
-          b.segment<3>(3 * a) += wl * sh[static_cast<std::size_t>(a)] * f;
-        }
-      }
-    }
-    // Axial rows (and their geometric stiffness), bending rows.
+    const double area = 0.25 * kPi * t.diameter * t.diameter;
     const bool bend = t.EI > 0.0;
     if (bend) e_pred = q_.segment<12>(el.first) + h * v_.segment<12>(el.first);
     // The implicit share θ of the tension's transverse (geometric) stiffness: none while the
@@ -458,19 +445,46 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
       theta = a > 2.0 ? 0.5 - 1.0 / a : 0.0;
     }
     for (int g = 0; g < quad_.n; ++g) {
-      const double xi = quad_.xi[static_cast<std::size_t>(g)];
+      const double xi = quad_.xi[static_cast<std::size_t>(g)], wl = quad_.w[static_cast<std::size_t>(g)] * el.L;
       const ancf::Weights d1 = ancf::shape_d1(xi, el.L);
-      Row& row = axial_[ia++];
-      row.g = ancf::axial_strain(d1, e, row.grad);
-      const Vec3 vp = ancf::combine(d1, ev);
-      add_row(row, 0.5 * h * h * vp.squaredNorm(), 0);  // ε is quadratic: δ = ½ h² |v′|²
-      if (theta > 0.0 && row.lambda < 0.0) {
-        // θ h² |λ| ∂²ε/∂e², ∂²ε/∂e² = S′ᵀ S′ (block (a, b) = d1_a d1_b I₃).
-        const double c = -theta * h * h * row.lambda;
-        for (int bb = 0; bb < 4; ++bb)
-          for (int a = bb; a < 4; ++a)
-            K.block<3, 3>(3 * a, 3 * bb).diagonal().array() += c * d1[static_cast<std::size_t>(a)] * d1[static_cast<std::size_t>(bb)];
+      const Vec3 rp = ancf::combine(d1, e), vp = ancf::combine(d1, ev);
+      // Added mass and drag: (M_a + h C) on v⁺, M_a v + h C u_c on the right (added-mass
+      // momentum, the current's drag), with the weights h_a h_c w_q L.
+      if (added || drag) {
+        const ancf::Weights sh = ancf::shape(xi, el.L);
+        const Vec3 rdot = ancf::combine(sh, ev);
+        const Vec3 tt = rp.normalized();
+        const Mat3 P_t = tt * tt.transpose(), P_n = Mat3::Identity() - P_t;
+        Mat3 D = Mat3::Zero();
+        Vec3 f = Vec3::Zero();
+        if (added) {
+          const Mat3 Ma = spec_.rho * area * (t.Ca * P_n + t.Ca_axial * P_t);  // per length
+          D += Ma;
+          f += Ma * rdot;
+        }
+        if (drag) {
+          const Vec3 uc = spec_.current.at(ancf::combine(sh, e).z());
+          const Vec3 u = uc - rdot;
+          const Vec3 u_t = P_t * u, u_n = u - u_t;
+          const double c_n = 0.5 * spec_.rho * t.diameter * t.Cd * u_n.norm();
+          const double c_t = 0.5 * spec_.rho * kPi * t.diameter * t.Cd_axial * u_t.norm();
+          const Mat3 C = c_n * P_n + c_t * P_t;  // secant damping per length
+          D += h * C;
+          f += h * (C * uc);
+        }
+        add_blocks(sh, wl, D);
+        for (int a = 0; a < 4; ++a) b.segment<3>(3 * a) += (wl * sh[static_cast<std::size_t>(a)]) * f;
       }
+      // The axial row ε = ½(r′·r′ − 1), gradient h′ ⊗ r′, ġ = r′·v′; ε is quadratic: the
+      // defect δ = ½ h² |v′|². Its geometric stiffness θ h² |λ| ∂²ε/∂e², ∂²ε/∂e² = S′ᵀ S′
+      // (block (a, c) = h′_a h′_c I₃).
+      Row& row = axial_[ia++];
+      row.g = 0.5 * (rp.squaredNorm() - 1.0);
+      row.grad = ancf::spread(d1, rp);
+      const double inv = kron_row(row, rp.dot(vp), 0.5 * h * h * vp.squaredNorm(), d1, rp);
+      Mat3 B = inv * (rp * rp.transpose());
+      if (theta > 0.0 && row.lambda < 0.0) B.diagonal().array() += -theta * h * h * row.lambda;
+      add_blocks(d1, 1.0, B);
       if (bend) {
         const ancf::Weights d2 = ancf::shape_d2(xi, el.L);
         const Vec3 kappa = ancf::curvature(d1, d2, e, jac);
@@ -484,33 +498,40 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
         }
       }
     }
-    // Seabed rows of the element's contact points in contact, the slope rows of its nodes in
-    // contact, and friction (with the last step's normal force).
+    // Seabed rows of the element's contact points in contact (gradient h(ξ) ⊗ n: their blocks
+    // summed as one pattern times n nᵀ), the slope rows of its nodes in contact, and friction
+    // (with the last step's normal force).
+    Eigen::Matrix4d P_bed = Eigen::Matrix4d::Zero();
+    bool any_bed = false;
     for (; ip < points_.size() && points_[ip].offset == el.first; ++ip) {
       ContactPoint& c = points_[ip];
       if (!c.active) continue;
       const ancf::Weights sh = ancf::shape(c.xi, el.L);
       Row& nr = bed_[ip];
       nr.g = bed.normal.dot(ancf::combine(sh, e) - bed.point);
-      add_row(nr, 0.0, 0);
+      const double inv = kron_row(nr, bed.normal.dot(ancf::combine(sh, ev)), 0.0, sh, bed.normal);
+      for (int a = 0; a < 4; ++a)
+        for (int cc = 0; cc <= a; ++cc) P_bed(a, cc) += inv * sh[static_cast<std::size_t>(a)] * sh[static_cast<std::size_t>(cc)];
+      any_bed = true;
       if (c.slope >= 0) {
         Row& sr = slope_[static_cast<std::size_t>(c.slope)];
         sr.g = bed.normal.dot(Vec3(q_.segment<3>(sr.offset)));
         add_row(sr, 0.0, sr.offset - el.first);
       }
       if (bed.friction > 0.0 && c.force > 0.0) {
-        const Eigen::Matrix3d P = Eigen::Matrix3d::Identity() - bed.normal * bed.normal.transpose();
+        const Mat3 P = Mat3::Identity() - nnT;
         const Vec3 vt = P * ancf::combine(sh, ev);
         Vec3 ta = P * ancf::combine(ancf::shape_d1(c.xi, el.L), e);
         ta = ta.norm() > 0.0 ? Vec3(ta.normalized()) : mbd::any_perpendicular(bed.normal);
         const Vec3 tl = bed.normal.cross(ta);
         const double mu_a = std::isnan(bed.friction_axial) ? bed.friction : bed.friction_axial;
         const double sc = c.force / std::max(vt.norm(), bed.slip_speed);
-        const Eigen::Matrix3d C = h * sc * (mu_a * ta * ta.transpose() + bed.friction * tl * tl.transpose());
-        for (int a = 0; a < 4; ++a)
-          for (int cc = 0; cc <= a; ++cc) K.block<3, 3>(3 * a, 3 * cc) += sh[static_cast<std::size_t>(a)] * sh[static_cast<std::size_t>(cc)] * C;
+        add_blocks(sh, 1.0, h * sc * (mu_a * ta * ta.transpose() + bed.friction * tl * tl.transpose()));
       }
     }
+    if (any_bed)
+      for (int a = 0; a < 4; ++a)
+        for (int cc = 0; cc <= a; ++cc) K.block<3, 3>(3 * a, 3 * cc) += P_bed(a, cc) * nnT;
     A_.add_lower_block(el.first, K);
     rhs.segment<12>(el.first) += b;
   }
@@ -526,24 +547,29 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
     A_.column(i, fixed_rows_.col(static_cast<Eigen::Index>(k)).data());
   }
   for (std::size_t k = 0; k < fixed_.size(); ++k) A_.prescribe(fixed_[k], fixed_value_[static_cast<Eigen::Index>(k)], rhs.data());
-  if (attached_) {
-    rhs_.rightCols<3>().setZero();
-    for (int k = 0; k < 3; ++k) rhs_(6 * (nn - 1) + k, 1 + k) = 1.0;
-    if (with_ends)
-      for (int k = 0; k < 3; ++k) A_.prescribe(6 * (nn - 1) + k, 0.0, rhs.data());
-  }
+  if (attached_ && with_ends)
+    for (int k = 0; k < 3; ++k) A_.prescribe(6 * (nn - 1) + k, 0.0, rhs.data());
+}
+
+void MooringLine::apply_fairlead_impulse() {
+  // v⁺ = v* − M̃⁻¹ Pᵀ (U μ): the impulse acts on the last node's position only, so its solve
+  // has a one-block forward sweep (BlockTridiagonalSpd::solve_last).
+  vplus_ = vstar_;
+  if (!attached_) return;
+  BlockTridiagonalSpd::Vec6 b = BlockTridiagonalSpd::Vec6::Zero();
+  b.head<3>() = U_ * mu_;
+  A_.solve_last(b, dv_.data());
+  vplus_ -= dv_;
 }
 
 void MooringLine::solve_free(double h, double t_next) {
-  const int columns = attached_ ? 4 : 1;
   for (int pass = 0;; ++pass) {
     assemble(h, t_next, false);
     if (!A_.factorize())
       throw std::runtime_error(fmt::format("line '{}': the step matrix is not positive definite", name()));
-    A_.solve(rhs_.data(), columns);
-    vstar_ = rhs_.col(0);
-    vplus_ = vstar_;
-    if (attached_) vplus_.noalias() -= rhs_.rightCols<3>() * (U_ * mu_);  // last step's impulse as the estimate
+    A_.solve(rhs_.data(), 1);
+    vstar_ = rhs_;
+    apply_fairlead_impulse();  // the last step's impulse as the estimate
     out_.contact_passes = pass + 1;
     if (!update_contacts(pass < kEngagePasses)) break;
     if (pass + 1 >= spec_.max_contact_passes) {
@@ -590,7 +616,8 @@ void MooringLine::add_forces(const mbd::ForceState& s, mbd::GeneralizedForce& /*
   solve_free(h_, s.time() + h_);
   if (!attached_) return;
   const int nn = node_count();
-  const Eigen::Matrix3d C = rhs_.block<3, 3>(6 * (nn - 1), 1);
+  // The compliance P M̃⁻¹ Pᵀ: the fairlead node's position block of M̃⁻¹.
+  const Eigen::Matrix3d C = A_.inverse_last_block().topLeftCorner<3, 3>();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
   eig.computeDirect(0.5 * (C + C.transpose()));
   U_ = eig.eigenvectors();
@@ -629,17 +656,15 @@ void MooringLine::set_row_multiplier(int i, double lambda) { mu_[i] = lambda * h
 
 void MooringLine::advance(const mbd::ForceState& s, double h) {
   if (attached_) {
-    vplus_ = vstar_;
-    vplus_.noalias() -= rhs_.rightCols<3>() * (U_ * mu_);
+    apply_fairlead_impulse();
     // The fairlead impulse may have changed the contacts: redo the line's part with it.
     for (int pass = 0; pass < spec_.max_contact_passes && update_contacts(pass < kEngagePasses); ++pass) {
       assemble(h, s.time(), false);
       if (!A_.factorize())
         throw std::runtime_error(fmt::format("line '{}': the step matrix is not positive definite", name()));
-      A_.solve(rhs_.data(), 4);
-      vstar_ = rhs_.col(0);
-      vplus_ = vstar_;
-      vplus_.noalias() -= rhs_.rightCols<3>() * (U_ * mu_);
+      A_.solve(rhs_.data(), 1);
+      vstar_ = rhs_;
+      apply_fairlead_impulse();
     }
   }
   finish_step(h, /*rows_solved=*/true);
@@ -857,7 +882,7 @@ double MooringLine::settle(double h, double max_time, double speed_tolerance) {
       if (!A_.factorize())
         throw std::runtime_error(fmt::format("line '{}': the settle matrix is not positive definite", name()));
       A_.solve(rhs_.data(), 1);
-      vstar_ = rhs_.col(0);
+      vstar_ = rhs_;
       vplus_ = vstar_;
       if (!update_contacts(pass < kEngagePasses)) break;
     }

@@ -249,6 +249,7 @@ class MooringLine final : public mbd::Force {
   };
   void assemble(double h, double t_next, bool with_ends);
   void solve_free(double h, double t_next);
+  void apply_fairlead_impulse();  // v⁺ = v* − M̃⁻¹ Pᵀ U μ
   bool update_contacts(bool engage);
   Vec3 fairlead_target(double t) const;
   // Multipliers, tensions, contact forces and reactions from v⁺, then q += h v⁺. rows_solved:
@@ -276,8 +277,9 @@ class MooringLine final : public mbd::Force {
   };
   std::vector<ContactPoint> points_;  // parallel to bed_
   BlockTridiagonalSpd mass_, A_;              // constant consistent mass; the step matrix
-  Eigen::MatrixXd rhs_;             // (n × 4): v* and, attached, M̃⁻¹Pᵀ
+  Eigen::VectorXd rhs_;             // the step's right-hand side, then v*
   Eigen::VectorXd vstar_, vplus_;
+  Eigen::VectorXd dv_;              // M̃⁻¹ Pᵀ U μ: the fairlead impulse's velocities
   mutable Eigen::VectorXd scratch_;
   std::vector<int> fixed_;          // prescribed coordinates
   Eigen::VectorXd fixed_value_;     // their velocities this step
