@@ -345,6 +345,8 @@ void MooringLine::setup(const mbd::ForceState& s0, double h) {
       }
     }
   }
+  for (std::vector<Row>* rows : {&axial_, &bending_, &bed_, &slope_})
+    for (Row& r : *rows) r.inv_sigma = 1.0 / r.sigma;
   // Prescribed coordinates: the anchor's position; a ground fairlead's position.
   if (attached_ && spec_.fairlead_free)
     throw std::invalid_argument(fmt::format("line '{}': a free fairlead end cannot be on a body", name()));
@@ -398,7 +400,7 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
   // δ/h, b += Σ⁻¹ r (w ⊗ u); returns Σ⁻¹ for its block Σ⁻¹ (w wᵀ) ⊗ (u uᵀ).
   auto kron_row = [&](Row& row, double gv, double defect, const ancf::Weights& w, const Vec3& u) {
     row.rhs = -row.a * row.g + row.upsilon * gv - defect / h;
-    const double inv = 1.0 / row.sigma;
+    const double inv = row.inv_sigma;
     for (int a = 0; a < 4; ++a) b.segment<3>(3 * a) += (inv * row.rhs * w[static_cast<std::size_t>(a)]) * u;
     return inv;
   };
@@ -407,7 +409,7 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
   auto add_row = [&](Row& row, double defect, int local) {
     const double gv = row.grad.head(row.width).dot(v_.segment(row.offset, row.width));
     row.rhs = -row.a * row.g + row.upsilon * gv - defect / h;
-    const double inv = 1.0 / row.sigma;
+    const double inv = row.inv_sigma;
     if (row.width == 12) {
       K.noalias() += (inv * row.grad) * row.grad.transpose();
       b += (inv * row.rhs) * row.grad;
@@ -480,6 +482,7 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
       // (block (a, c) = h′_a h′_c I₃).
       Row& row = axial_[ia++];
       row.g = 0.5 * (rp.squaredNorm() - 1.0);
+      row.stretch = rp.norm();
       row.grad = ancf::spread(d1, rp);
       const double inv = kron_row(row, rp.dot(vp), 0.5 * h * h * vp.squaredNorm(), d1, rp);
       Mat3 B = inv * (rp * rp.transpose());
@@ -681,9 +684,7 @@ void MooringLine::finish_step(double h, bool rows_solved) {
       row.lambda = row.mu / h;
       // The row's force −λ = k ε acts on ε; the axial force is EA ε |r′| (dW/d|r′| of
       // W = ½ EA ε², ε = ½(|r′|² − 1)).
-      const double stretch = ancf::combine(ancf::shape_d1(quad_.xi[static_cast<std::size_t>(g)], elements_[e].L),
-                                           q_.data() + row.offset).norm();
-      T += -row.mu / (h * row.k) * types_[static_cast<std::size_t>(elements_[e].type)].EA * stretch;
+      T += -row.mu / (h * row.k) * types_[static_cast<std::size_t>(elements_[e].type)].EA * row.stretch;
     }
     out_.element_tension[e] = T / quad_.n;
   }

@@ -243,6 +243,8 @@ class MooringLine final : public mbd::Force {
   struct Row {       // a compliant row over one element's (or node's) coordinates
     int offset = 0, width = 12;  // coordinates [offset, offset + width)
     double k = 0.0, sigma = 0.0, upsilon = 1.0, a = 0.0;
+    double inv_sigma = 0.0;  // 1 / sigma
+    double stretch = 1.0;    // |r′| of an axial row at the last assembly (its q_k)
     double g = 0.0, rhs = 0.0, mu = 0.0;
     double lambda = 0.0;  // λ of the last step, N (the geometric stiffness)
     ancf::Vec12 grad = ancf::Vec12::Zero();
