@@ -1,16 +1,22 @@
 // A symmetric positive-definite block-tridiagonal matrix and its Cholesky factorisation: the
 // step matrix of a mooring line, whose nodes (6 coordinates each) couple only to their
 // neighbours. Stored as the diagonal blocks D_i = A(i, i) and the blocks below them
-// E_i = A(i+1, i) (6 × 6; D symmetric, both triangles); factored as the block Thomas algorithm with
-// Eigen's fixed-size Cholesky per node:
+// E_i = A(i+1, i) (6 × 6; D symmetric, both triangles); factored as the block Thomas algorithm:
 //   L_i L_iᵀ = D_i − F_{i−1} F_{i−1}ᵀ,   F_i = E_i L_i⁻ᵀ,
-// then L y = b and Lᵀ x = y block by block. About 1,000 flops per node, all inline: the whole
-// step of 8 lines × 20 elements took 175 µs with LAPACK's banded dpbtrf/dpbtrs (whose cost at
-// half bandwidth 11 is the calls of its level-2 BLAS) and 135 µs with this (2026-12-24).
-// L_i⁻¹ is kept instead of L_i (formed once per factorisation, 6 triangular solves, which also
-// give F_i = E_i L_i⁻ᵀ as one product), so each of the solves' 2 × nb block steps is two 6 × 6
-// matrix-vector products instead of a product and a triangular solve (2026-12-25, the reference
-// job: docs/performance.md).
+// then L y = b and Lᵀ x = y block by block. Per block: the 6 × 6 Cholesky (left-looking) and
+// F_i by forward substitution on E_i's columns, in fixed-size loops; then X_i = L_i⁻ᵀ is kept in
+// place of L_i (6 more substitutions), so each of the solves' block steps is two 6 × 6
+// matrix-vector products (y_i = X_iᵀ (b_i − F_{i−1} y_{i−1}), x_i = X_i (y_i − F_iᵀ x_{i+1})).
+// A right-hand side that is zero before the last block (the fairlead's impulse) needs one
+// forward block (solve_last), and the last block of A⁻¹ is X_N X_Nᵀ (L⁻¹ is block lower
+// triangular, so its last block column is L_N⁻¹ alone): the fairlead's compliance without
+// solving for the columns of A⁻¹Pᵀ.
+// Measured (2026-12-25, a scratch benchmark of random 21-block matrices, the machine loaded, CPU
+// time): factorisation 3.4 µs (4.6 µs
+// with Eigen::LLT through Ref<Block> and its triangular solve for L_i⁻¹, whose small-matrix paths
+// are not unrolled), solve 0.57 µs, solve_last 0.29 µs; earlier the whole step of 8 lines × 20
+// elements took 175 µs with LAPACK's banded dpbtrf/dpbtrs and 135 µs with the block algorithm.
+// Accuracy: tests/mooring/test_block_tridiagonal.cpp (against Eigen's dense Cholesky, 2.4e-16).
 // Storage is sized once; assembly, factorisation and solves allocate nothing.
 #pragma once
 
@@ -46,7 +52,8 @@ class BlockTridiagonalSpd {
   void prescribe(int i, double x_i, double* rhs);
   /// Column i of A (before factorisation) into col (length n; zero outside the pattern).
   void column(int i, double* col) const;
-  /// Cholesky in place; false when the matrix is not positive definite.
+  /// Cholesky in place (D_i ← X_i = L_i⁻ᵀ, E_i ← F_i); false when the matrix is not positive
+  /// definite (a pivot ≤ 0).
   bool factorize();
   /// Solves A X = B in place for nrhs columns (B n × nrhs, column-major) after factorize().
   void solve(double* b, int nrhs = 1) const;

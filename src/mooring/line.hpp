@@ -19,11 +19,17 @@
 // a fairlead on a body is three hard rows between the body point and the end node, solved in the
 // engine's Schur system with the rigid bodies: the line condenses its block into the rows'
 // compliance C = P (M + GᵀΣ⁻¹G)⁻¹ Pᵀ (rows along C's eigenvectors, so the rows stay diagonal) and a
-// velocity bias (Force::row_step_terms), exact for the step's linear system.
+// velocity bias (Force::row_step_terms), exact for the step's linear system. C is the fairlead
+// node's block of the inverse, read from the factor (BlockTridiagonalSpd::inverse_last_block),
+// and the rows' impulse comes back as one solve with a right-hand side on that node only.
+// Every row's gradient is w ⊗ u (Hermite weights w of r, r′ at a point; u the direction: r′ for
+// the axial strain, the bed normal for contact), so the element's 12 × 12 block is assembled as
+// 4 × 4 weight patterns times 3 × 3 matrices, lower blocks only (bending rows: their full
+// gradient). The reference job's step: docs/performance.md.
 // Loads: gravity less buoyancy, Morison drag on the velocity relative to the current (normal and
 // axial Cd), added mass (normal and axial Ca), Coulomb friction on the bed (axial and lateral μ,
 // regularised below a slip speed, with the last step's contact force).
-// Depends on Eigen, LAPACKE (block_tridiagonal.hpp) and mbd.
+// Depends on Eigen and mbd.
 #pragma once
 
 #include <limits>
