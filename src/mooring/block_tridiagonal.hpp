@@ -12,10 +12,10 @@
 // triangular, so its last block column is L_N⁻¹ alone): the fairlead's compliance without
 // solving for the columns of A⁻¹Pᵀ.
 // Measured (2026-12-25, a scratch benchmark of random 21-block matrices, the machine loaded, CPU
-// time): factorisation 3.4 µs (4.6 µs
-// with Eigen::LLT through Ref<Block> and its triangular solve for L_i⁻¹, whose small-matrix paths
-// are not unrolled), solve 0.57 µs, solve_last 0.29 µs; earlier the whole step of 8 lines × 20
-// elements took 175 µs with LAPACK's banded dpbtrf/dpbtrs and 135 µs with the block algorithm.
+// time): factorisation 3.4 µs (4.6 µs with Eigen::LLT through Ref<Block> and its triangular
+// solve for L_i⁻¹, whose small-matrix paths are not unrolled), solve 0.57 µs, solve_last
+// 0.29 µs; earlier the whole step of 8 lines × 20 elements took 175 µs with LAPACK's banded
+// dpbtrf/dpbtrs and 135 µs with the block algorithm.
 // Accuracy: tests/mooring/test_block_tridiagonal.cpp (against Eigen's dense Cholesky, 2.4e-16).
 // Storage is sized once; assembly, factorisation and solves allocate nothing.
 #pragma once
