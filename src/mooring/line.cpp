@@ -446,48 +446,61 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
       const double a = h * h * transverse_eigen_ * T / (t.mass_per_length * el.L * el.L);
       theta = a > 2.0 ? 0.5 - 1.0 / a : 0.0;
     }
+    Eigen::Matrix4d P_I = Eigen::Matrix4d::Zero();
     for (int g = 0; g < quad_.n; ++g) {
       const double xi = quad_.xi[static_cast<std::size_t>(g)], wl = quad_.w[static_cast<std::size_t>(g)] * el.L;
       const ancf::Weights d1 = ancf::shape_d1(xi, el.L);
       const Vec3 rp = ancf::combine(d1, e), vp = ancf::combine(d1, ev);
+      // The point's block terms are all s_I I + s_R r′r′ᵀ (t tᵀ = r′r′ᵀ/|r′|²): per pair (a, c)
+      // the scalars go into the patterns P_I (summed over the points, added at the end) and
+      // s_R (this point's r′r′ᵀ).
+      double rI = 0.0, rR = 0.0;  // added mass and drag: rI I + rR r′r′ᵀ per length
+      ancf::Weights sh{};
+      const double rp2 = rp.squaredNorm();
       // Added mass and drag: (M_a + h C) on v⁺, M_a v + h C u_c on the right (added-mass
-      // momentum, the current's drag), with the weights h_a h_c w_q L.
+      // momentum, the current's drag), with the weights h_a h_c w_q L; with t = r′/|r′|,
+      // M_a = ρ A (Ca (I − t tᵀ) + Ca_axial t tᵀ), C = c_n (I − t tᵀ) + c_t t tᵀ.
       if (added || drag) {
-        const ancf::Weights sh = ancf::shape(xi, el.L);
+        sh = ancf::shape(xi, el.L);
         const Vec3 rdot = ancf::combine(sh, ev);
-        const Vec3 tt = rp.normalized();
-        const Mat3 P_t = tt * tt.transpose(), P_n = Mat3::Identity() - P_t;
-        Mat3 D = Mat3::Zero();
+        const Vec3 tt = rp / std::sqrt(rp2);
         Vec3 f = Vec3::Zero();
         if (added) {
-          const Mat3 Ma = spec_.rho * area * (t.Ca * P_n + t.Ca_axial * P_t);  // per length
-          D += Ma;
-          f += Ma * rdot;
+          const double ma_n = spec_.rho * area * t.Ca, ma_t = spec_.rho * area * t.Ca_axial;
+          rI += ma_n;
+          rR += (ma_t - ma_n) / rp2;
+          f += ma_n * rdot + ((ma_t - ma_n) * tt.dot(rdot)) * tt;
         }
         if (drag) {
           const Vec3 uc = spec_.current.at(ancf::combine(sh, e).z());
           const Vec3 u = uc - rdot;
-          const Vec3 u_t = P_t * u, u_n = u - u_t;
+          const Vec3 u_t = tt.dot(u) * tt, u_n = u - u_t;
           const double c_n = 0.5 * spec_.rho * t.diameter * t.Cd * u_n.norm();
-          const double c_t = 0.5 * spec_.rho * kPi * t.diameter * t.Cd_axial * u_t.norm();
-          const Mat3 C = c_n * P_n + c_t * P_t;  // secant damping per length
-          D += h * C;
-          f += h * (C * uc);
+          const double c_t = 0.5 * spec_.rho * kPi * t.diameter * t.Cd_axial * u_t.norm();  // secant damping per length
+          rI += h * c_n;
+          rR += h * (c_t - c_n) / rp2;
+          f += h * (c_n * uc + ((c_t - c_n) * tt.dot(uc)) * tt);
         }
-        add_blocks(sh, wl, D);
         for (int a = 0; a < 4; ++a) b.segment<3>(3 * a) += (wl * sh[static_cast<std::size_t>(a)]) * f;
       }
       // The axial row ε = ½(r′·r′ − 1), gradient h′ ⊗ r′, ġ = r′·v′; ε is quadratic: the
       // defect δ = ½ h² |v′|². Its geometric stiffness θ h² |λ| ∂²ε/∂e², ∂²ε/∂e² = S′ᵀ S′
       // (block (a, c) = h′_a h′_c I₃).
       Row& row = axial_[ia++];
-      row.g = 0.5 * (rp.squaredNorm() - 1.0);
-      row.stretch = rp.norm();
+      row.g = 0.5 * (rp2 - 1.0);
+      row.stretch = std::sqrt(rp2);
       row.grad = ancf::spread(d1, rp);
       const double inv = kron_row(row, rp.dot(vp), 0.5 * h * h * vp.squaredNorm(), d1, rp);
-      Mat3 B = inv * (rp * rp.transpose());
-      if (theta > 0.0 && row.lambda < 0.0) B.diagonal().array() += -theta * h * h * row.lambda;
-      add_blocks(d1, 1.0, B);
+      const double geo = theta > 0.0 && row.lambda < 0.0 ? -theta * h * h * row.lambda : 0.0;
+      const Mat3 R = rp * rp.transpose();
+      for (int a = 0; a < 4; ++a) {
+        const double sa = wl * sh[static_cast<std::size_t>(a)], da = d1[static_cast<std::size_t>(a)];
+        for (int c = 0; c <= a; ++c) {
+          const double ss = sa * sh[static_cast<std::size_t>(c)], dd = da * d1[static_cast<std::size_t>(c)];
+          P_I(a, c) += ss * rI + dd * geo;
+          K.block<3, 3>(3 * a, 3 * c) += (ss * rR + dd * inv) * R;
+        }
+      }
       if (bend) {
         const ancf::Weights d2 = ancf::shape_d2(xi, el.L);
         const Vec3 kappa = ancf::curvature(d1, d2, e, jac);
@@ -532,9 +545,11 @@ void MooringLine::assemble(double h, double t_next, bool with_ends) {
         add_blocks(sh, 1.0, h * sc * (mu_a * ta * ta.transpose() + bed.friction * tl * tl.transpose()));
       }
     }
-    if (any_bed)
-      for (int a = 0; a < 4; ++a)
-        for (int cc = 0; cc <= a; ++cc) K.block<3, 3>(3 * a, 3 * cc) += P_bed(a, cc) * nnT;
+    for (int a = 0; a < 4; ++a)
+      for (int cc = 0; cc <= a; ++cc) {
+        if (any_bed) K.block<3, 3>(3 * a, 3 * cc) += P_bed(a, cc) * nnT;
+        K.block<3, 3>(3 * a, 3 * cc).diagonal().array() += P_I(a, cc);
+      }
     A_.add_lower_block(el.first, K);
     rhs.segment<12>(el.first) += b;
   }
