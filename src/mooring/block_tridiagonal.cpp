@@ -94,7 +94,7 @@ bool cholesky(Block& A, V6& inv_d) {
   return true;
 }
 
-// X ← X L⁻ᵀ (L lower, reciprocals of its diagonal inv_d): X L ᵀ = X_old column by column.
+// X ← X L⁻ᵀ (L lower, reciprocals of its diagonal inv_d): X Lᵀ = X_old, column by column.
 void solve_right_transpose(const Block& L, const V6& inv_d, Block& X) {
   for (int j = 0; j < 6; ++j) {
     for (int k = 0; k < j; ++k) X.col(j) -= L(j, k) * X.col(k);
