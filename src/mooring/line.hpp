@@ -19,11 +19,17 @@
 // a fairlead on a body is three hard rows between the body point and the end node, solved in the
 // engine's Schur system with the rigid bodies: the line condenses its block into the rows'
 // compliance C = P (M + GᵀΣ⁻¹G)⁻¹ Pᵀ (rows along C's eigenvectors, so the rows stay diagonal) and a
-// velocity bias (Force::row_step_terms), exact for the step's linear system.
+// velocity bias (Force::row_step_terms), exact for the step's linear system. C is the fairlead
+// node's block of the inverse, read from the factor (BlockTridiagonalSpd::inverse_last_block),
+// and the rows' impulse comes back as one solve with a right-hand side on that node only.
+// Every row's gradient is w ⊗ u (Hermite weights w of r, r′ at a point; u the direction: r′ for
+// the axial strain, the bed normal for contact), so the element's 12 × 12 block is assembled as
+// 4 × 4 weight patterns times 3 × 3 matrices, lower blocks only (bending rows: their full
+// gradient). The reference job's step: docs/performance.md.
 // Loads: gravity less buoyancy, Morison drag on the velocity relative to the current (normal and
 // axial Cd), added mass (normal and axial Ca), Coulomb friction on the bed (axial and lateral μ,
 // regularised below a slip speed, with the last step's contact force).
-// Depends on Eigen, LAPACKE (block_tridiagonal.hpp) and mbd.
+// Depends on Eigen and mbd.
 #pragma once
 
 #include <limits>
@@ -243,12 +249,15 @@ class MooringLine final : public mbd::Force {
   struct Row {       // a compliant row over one element's (or node's) coordinates
     int offset = 0, width = 12;  // coordinates [offset, offset + width)
     double k = 0.0, sigma = 0.0, upsilon = 1.0, a = 0.0;
+    double inv_sigma = 0.0;  // 1 / sigma
+    double stretch = 1.0;    // |r′| of an axial row at the last assembly (its q_k)
     double g = 0.0, rhs = 0.0, mu = 0.0;
     double lambda = 0.0;  // λ of the last step, N (the geometric stiffness)
     ancf::Vec12 grad = ancf::Vec12::Zero();
   };
   void assemble(double h, double t_next, bool with_ends);
   void solve_free(double h, double t_next);
+  void apply_fairlead_impulse();  // v⁺ = v* − M̃⁻¹ Pᵀ U μ
   bool update_contacts(bool engage);
   Vec3 fairlead_target(double t) const;
   // Multipliers, tensions, contact forces and reactions from v⁺, then q += h v⁺. rows_solved:
@@ -276,8 +285,9 @@ class MooringLine final : public mbd::Force {
   };
   std::vector<ContactPoint> points_;  // parallel to bed_
   BlockTridiagonalSpd mass_, A_;              // constant consistent mass; the step matrix
-  Eigen::MatrixXd rhs_;             // (n × 4): v* and, attached, M̃⁻¹Pᵀ
+  Eigen::VectorXd rhs_;             // the step's right-hand side, then v*
   Eigen::VectorXd vstar_, vplus_;
+  Eigen::VectorXd dv_;              // M̃⁻¹ Pᵀ U μ: the fairlead impulse's velocities
   mutable Eigen::VectorXd scratch_;
   std::vector<int> fixed_;          // prescribed coordinates
   Eigen::VectorXd fixed_value_;     // their velocities this step
