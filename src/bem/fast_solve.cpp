@@ -20,8 +20,14 @@ using cf = std::complex<float>;
 using abreast::Clock;
 using abreast::seconds_since;
 
-// GMRES stops at a true relative residual of tolerance × this (fast_solve.hpp).
+// mixed stops at a true relative residual of tolerance × this, reuse at tolerance ×
+// kReuseResidualPerTolerance (fast_solve.hpp: the measured error of A, B, F per residual).
 constexpr double kResidualPerTolerance = 0.1;
+constexpr double kReuseResidualPerTolerance = 0.3;
+// The refactoring rule's price of one single-precision LU, in block-GMRES iterations on m
+// columns: N/(kLuPerIteration m) (fast_solve.hpp: cgetrf against zgemm + cgetrs on m columns).
+constexpr double kLuPerIteration = 17.0;
+double lu_cost_in_iterations(Eigen::Index n, Eigen::Index m) { return double(n) / (kLuPerIteration * double(m)); }
 // Refinement fails when a step shrinks the residual by less than this factor.
 constexpr double kMaxContraction = 0.5;
 
@@ -464,17 +470,17 @@ void fast_solve(const LinearSolverOptions& o, double omega, CMatrix<double>& a, 
                 FastSolveReport& r) {
   if (b.cols() == 0 || a.rows() == 0) return;
   CMatrix<double> x;
-  const double rtol = kResidualPerTolerance * o.tolerance;
   if (o.method == SolveMethod::mixed) {
-    if (refine(o, rtol, a, s, b, x, r)) {
+    if (refine(o, kResidualPerTolerance * o.tolerance, a, s, b, x, r)) {
       b = std::move(x);
     } else {
       dense_fallback(a, b, r);
     }
     return;
   }
+  const double rtol = kReuseResidualPerTolerance * o.tolerance;
   const int before = r.iterations;
-  if (s.cycle_frequencies == 0) s.cycle_cost = double(a.rows()) / (9.0 * double(b.cols()));
+  if (s.cycle_frequencies == 0) s.cycle_cost = lu_cost_in_iterations(a.rows(), b.cols());
   if (krylov(a, s, b, rtol, o.max_iterations, x, r)) {
     const int k = r.iterations - before;
     s.cycle_cost += k;
@@ -491,7 +497,7 @@ void fast_solve(const LinearSolverOptions& o, double omega, CMatrix<double>& a, 
     r.reused = false;
     const int again = r.iterations;
     if (krylov(a, s, b, rtol, o.max_iterations, x, r)) {
-      s.cycle_cost = double(a.rows()) / (9.0 * double(b.cols())) + (r.iterations - again);
+      s.cycle_cost = lu_cost_in_iterations(a.rows(), b.cols()) + (r.iterations - again);
       s.cycle_frequencies = 1;
       remember_solution(s, omega, x);
       b = std::move(x);

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 #include <vector>
 
@@ -121,11 +122,50 @@ TEST(BemFastSolve, ReusedFactorisationGmresMatchesDenseDouble) {
                 "error vs dense %.2e\n",
                 kOmegas[i], t.factorisations, t.iterations, t.residual, err);
     EXPECT_LE(err, 1e-6);
-    EXPECT_LE(t.residual, 1e-7) << "the stopping rule: tolerance / 10";
+    EXPECT_LE(t.residual, 3e-7) << "the stopping rule: 0.3 tolerance";
     EXPECT_EQ(t.fallbacks, 0);
     EXPECT_EQ(t.factorisations, i == 0 ? 1 : 0);
     EXPECT_EQ(t.reused, i != 0);
   }
+}
+
+// The top of a sweep, where the kernel changes fastest and reuse iterates most: the two
+// boxes with their waterplane lids acting (panels of 0.127 m, N ≈ 2,000 hull + lid unknowns:
+// bench/bench_bem_large's N = 2,000 case), the last 10 of its 100 frequencies (panels of λ/8
+// at the last), one Solver through them as in a sweep. The default tolerance 1e-6 stops at a
+// residual of 3e-7 (fast_solve.hpp); A, B and F must be within 1e-6 of the dense solve, and
+// within 1e-7: the tenfold margin the stopping rule was chosen for (measured over the whole
+// 100-frequency sweep: ≤ 4.3e-8 here, ≤ 5.3e-8 at N = 7,977; error/residual ≤ 0.25).
+TEST(BemFastSolve, ReuseAtTheTopOfASweepWithLidsMatchesDenseDouble) {
+  const double h = 0.1273, g = 9.81;
+  const double omega_max = std::sqrt(g * 2 * std::numbers::pi / (8 * h)), omega_min = 0.133 * omega_max;
+  const std::vector<double> headings{0.0, std::numbers::pi / 4, std::numbers::pi / 2, 3 * std::numbers::pi / 4,
+                                     std::numbers::pi};
+  SolverOptions fast;
+  fast.linear_solver.method = SolveMethod::reuse;
+  const Solver dense(two_unequal_boxes(h), Environment{}, SolverOptions{}), reuse(two_unequal_boxes(h), Environment{}, fast);
+  const int n = reuse.n_panels() + reuse.n_lid_panels();
+  EXPECT_GT(n, 1800);
+  EXPECT_LT(n, 2300);
+  bool reused = false;
+  for (int i = 90; i < 100; ++i) {
+    const double w = omega_min + (omega_max - omega_min) * i / 99.0;
+    SolveTimings t;
+    const FrequencyResult r = reuse.solve(w, headings, nullptr, &t);
+    EXPECT_LE(t.residual, 3e-7) << i;
+    EXPECT_EQ(t.fallbacks, 0) << i;
+    reused = reused || t.reused;
+    if (i % 3 != 0) continue;  // dense at 90, 93, 96, 99
+    SolveTimings td;
+    const FrequencyResult d = dense.solve(w, headings, nullptr, &td);
+    const double err = worst_error(r, d);
+    std::printf("reuse at the top, omega %.3f (N = %d): %d iterations, %d LUs, residual %.2e, error vs dense %.2e\n", w,
+                n, t.iterations, t.factorisations, t.residual, err);
+    EXPECT_GT(td.factorisations, 0);
+    EXPECT_LE(err, 1e-6) << i;
+    EXPECT_LE(err, 1e-7) << i << ": the stopping rule's tenfold margin";
+  }
+  EXPECT_TRUE(reused) << "an earlier frequency's factorisation preconditioned at least one";
 }
 
 // The fallbacks: a tolerance the iterations cannot reach in one step makes mixed fall back
@@ -219,7 +259,7 @@ TEST(BemFastSolve, RecycledSpaceOfThePreviousSolutionsMatchesTheDoubleSolve) {
     std::printf("recycled, omega %.2f: %d iterations, residual %.2e (fresh product %.2e), error vs LU %.2e\n", w,
                 r.iterations, r.residual, res, err);
     EXPECT_LE(err, 1e-6);
-    EXPECT_LE(res, 1e-7) << "the stopping rule: tolerance / 10";
+    EXPECT_LE(res, 3e-7) << "the stopping rule: 0.3 tolerance";
     // Round-off of the products' sums against one product: u₆₄ × ‖A‖‖x‖/‖b‖ × a few hundred.
     EXPECT_NEAR(r.residual, res, 1e-12);
     EXPECT_EQ(r.fallbacks, 0);
@@ -255,7 +295,7 @@ TEST(BemFastSolve, RecycledSpaceFallsBackOnDependentOrZeroColumns) {
     fast_solve(o, w, a, s, x, r);
     EXPECT_LE(relative_error(x, dense), 1e-6) << i;
     EXPECT_EQ(r.fallbacks, 0) << i;
-    EXPECT_LE(explicit_residual(a0, x, b0), 1e-7) << i;
+    EXPECT_LE(explicit_residual(a0, x, b0), 3e-7) << i;
   }
   EXPECT_EQ(s.previous.size(), 4u);
   {  // the same ω again

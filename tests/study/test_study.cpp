@@ -363,7 +363,8 @@ TEST(FrequencySummary, FastLinearSolversReportWhatTheyDid) {
     EXPECT_THAT(f.linear_solver_log[0], HasSubstr("omega = 3 rad/s: 1 LU"));
     EXPECT_EQ(f.linear_fallbacks, 0);
     EXPECT_GT(f.linear_iterations, 0);
-    EXPECT_LE(f.linear_residual_max, 1e-7) << "tolerance / 10";
+    EXPECT_LE(f.linear_residual_max, std::string(method) == "reuse" ? 3e-7 : 1e-7)
+        << "mixed: tolerance / 10, reuse: 0.3 tolerance (bem/fast_solve.hpp)";
     EXPECT_THAT(r.dataset.summary, HasSubstr(std::string("\"linear_solver\": \"") + method + "\""));
     EXPECT_THAT(r.dataset.summary, HasSubstr("\"linear_solver_log\": [\"omega = 3 rad/s"));
     if (std::string(method) == "reuse") {
