@@ -25,8 +25,9 @@ using abreast::seconds_since;
 constexpr double kResidualPerTolerance = 0.1;
 constexpr double kReuseResidualPerTolerance = 0.3;
 // The refactoring rule's price of one single-precision LU, in block-GMRES iterations on m
-// columns: N/(kLuPerIteration m) (fast_solve.hpp: cgetrf against zgemm + cgetrs on m columns).
-constexpr double kLuPerIteration = 17.0;
+// columns: N/(kLuPerIteration m) (fast_solve.hpp: the flop counts of cgetrf against zgemm +
+// cgetrs on m columns; the measured prices, 27-42 iterations at N = 7,977, give the same sweep cost).
+constexpr double kLuPerIteration = 9.0;
 double lu_cost_in_iterations(Eigen::Index n, Eigen::Index m) { return double(n) / (kLuPerIteration * double(m)); }
 // Refinement fails when a step shrinks the residual by less than this factor.
 constexpr double kMaxContraction = 0.5;

@@ -26,8 +26,13 @@
 //   (the diffraction solutions turn by k·L ≈ 0.4 rad a step along the 6 m box; quadratic
 //   and cubic extrapolation no better), the span of 6 solutions 7e-4…3e-3 (3 solutions:
 //   2e-2); the iterations then grow much less with ω − ω₀.
-//   Stops when every column's true residual ‖b − A x‖₂ ≤ (tolerance/10)·‖b‖₂ (the factor 10
-//   covers κ(A) of the two-body test's systems; measured errors there in the test), the
+//   Stops when every column's true residual ‖b − A x‖₂ ≤ 0.3·tolerance·‖b‖₂ (0.1 before
+//   2026-12-25 afternoon): the errors of A, B and F against the dense solve were measured at
+//   0.04-0.25 × the final residual (the sweeps of bench_bem_large at N = 2,016 and 7,977, 23
+//   frequencies with a dense solve, bottom, middle and top), so ≤ 0.075·tolerance: a tenfold
+//   margin on the tolerance (at 1.0·tolerance, 1.3e-7 at the top of the N = 7,977 sweep, no
+//   margin; the raw solution vector's error may reach κ(A) × the residual, A, B, F are
+//   integrals of it), the
 //   residual formed from the products A U and A Z the iterations computed (b − C(Cᴴb − B y)
 //   − (A Z) y; A U = C R), not one more product: equal to a fresh ‖b − A x‖ to 1e-12 in
 //   the tests. When to refactor: with
@@ -36,7 +41,11 @@
 //   when a frequency's iterations exceed the cycle's mean cost per frequency, the cycle's
 //   cost being the LU's, modelled as N/(9m) iterations ((4/3)N³ flops of cgetrf, at about
 //   the rate of zgemm, against 12N²m per iteration: zgemm 8N²m plus cgetrs 8N²m at half the
-//   time; m columns), plus its iterations so far. No convergence in max_iterations: a
+//   time; m columns), plus its iterations so far. Measured prices are lower (N = 7,977,
+//   m = 17: 27 iterations from the idle kernel times, 35-42 from the CPU time of a sweep's
+//   frequencies under load, against the model's 52), but the rule's optimum is flat: priced
+//   N/(17m) the whole bench sweep took 405 iterations and 8 LUs against 457 and 6, the same
+//   cost at 26 iterations an LU and more above (docs/performance_bem.md). No convergence in max_iterations: a
 //   fresh single LU at ω and GMRES again; failing that, the double LU. The recycled space
 //   drops its oldest solutions while A U's columns are numerically dependent (Gram-Schmidt
 //   norm < 1e-6 of the column's), leaves out zero columns, and starts again when the shape
@@ -46,13 +55,15 @@
 // Measured (tolerance 1e-6; error = max |X − X_dense| / max |X_dense| over A, B and F at one
 // frequency): two unequal boxes without symmetry, N = 1,950 (tests/bem/test_bem_fast_solve):
 // mixed 1 refinement step, 6.8e-15 to 1.3e-14; reuse from a fresh LU 2 iterations, 1.4e-14,
-// from the previous frequency's LU (Δω/ω = 2 %, one recycled solution) 2 iterations, 5.3e-9.
+// from the previous frequency's LU (Δω/ω = 2 %, one recycled solution) 2 iterations, 5.3e-9;
+// the top 10 of the N = 2,016 sweep with lids (same file): 4 iterations, ≤ 3.7e-8.
 // A smooth synthetic family (N = 240, same test file): 1 iteration with 6 recycled solutions
 // against 6 without. Benchmark sweeps (bench/bench_bem_large, N = 2,016 to 7,977, panels of
 // λ/8 at the top frequency): mixed ≤ 1.5e-10; reuse over the whole 100-frequency sweep at
-// N = 2,016 2.5 iterations and 0.07 LUs a frequency, error ≤ 3.9e-9; at N = 7,977 5.5
-// iterations a frequency in the middle of the sweep (8.6 before), 9.7 at its top (11.1)
-// (docs/performance_bem.md).
+// N = 2,016 2.29 iterations and 0.06 LUs a frequency, error ≤ 3.1e-8 (16 frequencies
+// checked); at N = 7,977 4.57 iterations (5.0 with the residual at tolerance/10) and 0.06 LUs
+// a frequency, error ≤ 2.3e-8 (7 checked), 591 s CPU for the sweep on the loaded 2 cores
+// (docs/performance_bem.md, "The afternoon pass": where the time goes, what was tried).
 // Depends on: linalg (LAPACK/BLAS), solver.hpp's option types.
 #pragma once
 

@@ -56,8 +56,8 @@ enum class SolveMethod {
 };
 struct LinearSolverOptions {
   SolveMethod method = SolveMethod::dense;
-  /// Target relative accuracy: both fast paths iterate until every column's relative
-  /// residual ‖b − A x‖₂/‖b‖₂ (double A) is ≤ tolerance/10. Measured:
+  /// Target relative accuracy: the fast paths iterate until every column's relative
+  /// residual ‖b − A x‖₂/‖b‖₂ (double A) is ≤ tolerance/10 (mixed) or 0.3 tolerance (reuse). Measured:
   /// A, B, F within it of the dense double solve (tests/bem/test_bem_fast_solve.cpp).
   double tolerance = 1e-6;
   /// Refinement steps (mixed) or GMRES iterations per attempt (reuse) before the fallback.
