@@ -1,13 +1,14 @@
 // One step of the 12 × 12 radiation-memory force of two coupled ships (issue 11's speed
 // target: dt = 0.05 s, 60 s memory; ≥ 1,000× real time with direct convolution, ≥ 10,000×
 // with state space for the whole step): force() + push(), direct convolution against the
-// state-space realisation, and the set-up (kernels from 200 frequencies, the fit).
+// state-space realisation and the partitioned (FFT) convolution, and the set-up (kernels from 200 frequencies, the fit).
 // The kernel: two passive modes (ω = 0.5, 0.9 rad/s) with dense 12 × 12 weights, so every
 // one of the 144 entries is non-zero (the worst case for the state space: 144 systems).
 // Counter x_real_time = simulated seconds per wall-clock second. Results: docs/performance.md.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 
 #include <Eigen/Core>
@@ -54,14 +55,16 @@ td::RadiationData two_ships() {
   return d;
 }
 
-const td::RetardationKernels& kernels() {
-  static const td::RetardationKernels k = [] {
+const td::RetardationKernels& kernels(double memory = kMemory) {
+  static std::map<double, td::RetardationKernels> cache;
+  auto it = cache.find(memory);
+  if (it == cache.end()) {
     td::KernelOptions o;
     o.time_step = kDt;
-    o.memory = kMemory;
-    return td::compute_kernels(two_ships(), o);
-  }();
-  return k;
+    o.memory = memory;
+    it = cache.emplace(memory, td::compute_kernels(two_ships(), o)).first;
+  }
+  return it->second;
 }
 
 void step_loop(benchmark::State& state, td::RadiationMemory& mem) {
@@ -77,12 +80,26 @@ void step_loop(benchmark::State& state, td::RadiationMemory& mem) {
   state.counters["x_real_time"] = benchmark::Counter(static_cast<double>(state.iterations()) * kDt, benchmark::Counter::kIsRate);
 }
 
+// Arg: the memory in s (5: 100 steps; 60: issue 11's case; 400: the reference job's since its database
+// resolves the gap's resonances, docs/offloading.md).
 void BM_DirectConvolution12(benchmark::State& state) {
-  td::DirectConvolution dc(kernels());
+  td::DirectConvolution dc(kernels(static_cast<double>(state.range(0))));
   state.counters["window_steps"] = dc.window_steps();
   step_loop(state, dc);
 }
-BENCHMARK(BM_DirectConvolution12)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DirectConvolution12)->Arg(5)->Arg(60)->Arg(400)->Unit(benchmark::kMicrosecond);
+
+// Args: the memory in s, the block L (0: PartitionedConvolution::default_block). Equal to
+// the direct sum to round-off (tests/timedomain/test_memory.cpp).
+void BM_PartitionedConvolution12(benchmark::State& state) {
+  td::PartitionedConvolution pc(kernels(static_cast<double>(state.range(0))), static_cast<int>(state.range(1)));
+  state.counters["window_steps"] = pc.window_steps();
+  state.counters["block"] = pc.block();
+  step_loop(state, pc);
+}
+BENCHMARK(BM_PartitionedConvolution12)
+    ->ArgsProduct({{5, 60, 400}, {0, 16, 32, 64, 128, 256}})
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_StateSpace12(benchmark::State& state) {
   const td::StateSpaceFit fit = td::fit_state_space(kernels());

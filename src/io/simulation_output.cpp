@@ -346,6 +346,7 @@ void write_simulation(const std::filesystem::path& path, const SimulationRecord&
                        std::string(rep->added_mass_infinite_from_bem ? "bem" : "ogilvie"));
       nc.put_attribute(NetcdfFile::kGlobal, "ogilvie_relative_spread", rep->ogilvie_relative_spread);
       nc.put_attribute(NetcdfFile::kGlobal, "kernel_memory_s", rep->kernels.memory);
+      if (rep->convolution_block > 0) nc.put_attribute(NetcdfFile::kGlobal, "convolution_block", rep->convolution_block);
       if (rep->fit) {
         nc.put_attribute(NetcdfFile::kGlobal, "state_space_states", rep->fit->states);
         nc.put_attribute(NetcdfFile::kGlobal, "state_space_max_error", rep->fit->max_error);

@@ -102,6 +102,7 @@ SimulationResult run_simulation(const io::Scenario& sc, const SimulationOptions&
     m.added_mass_asymmetry = r.added_mass_asymmetry;
     m.ogilvie_relative_difference = r.database_has_infinite ? r.ogilvie_relative_difference : std::nan("");
     m.kernel_memory = r.kernels.memory;
+    m.convolution_block = r.convolution_block;
     if (r.fit) {
       m.state_space_states = r.fit->states;
       m.state_space_max_error = r.fit->max_error;

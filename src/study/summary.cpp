@@ -93,7 +93,8 @@ std::string simulation_json(const SimulationSummary& m) {
     o.text("added_mass_infinite", m.added_mass_infinite).number("ogilvie_relative_spread", m.ogilvie_relative_spread);
     o.number("ogilvie_relative_difference", m.ogilvie_relative_difference);
     o.number("added_mass_asymmetry", m.added_mass_asymmetry);
-    o.number("kernel_memory", m.kernel_memory).integer("state_space_states", m.state_space_states);
+    o.number("kernel_memory", m.kernel_memory).integer("convolution_block", m.convolution_block);
+    o.integer("state_space_states", m.state_space_states);
     o.number("state_space_max_error", m.state_space_max_error);
     o.number("state_space_passivity_margin", m.state_space_passivity_margin);
     o.integer("wave_components", m.wave_components).number("wave_variance", m.wave_variance).boolean("drift", m.drift);

@@ -117,6 +117,7 @@ struct SimulationSummary {
   double ogilvie_relative_difference = 0.0;  ///< vs the database's A(∞); NaN without one
   double added_mass_asymmetry = 0.0;         ///< ρ(M_s⁻¹ A_a) of the A∞ used
   double kernel_memory = 0.0;          ///< s
+  int convolution_block = 0;           ///< the partitioned convolution's block L (steps); 0: direct
   int state_space_states = 0;
   double state_space_max_error = 0.0, state_space_passivity_margin = 0.0;
   int wave_components = 0;

@@ -91,4 +91,77 @@ class DirectConvolution final : public RadiationMemory {
   Eigen::VectorXd history_;
 };
 
+/// The same trapezoidal convolution as DirectConvolution, the window split into blocks of L
+/// steps (uniformly partitioned overlap-save; Stockham 1966, "High-speed convolution and
+/// correlation", AFIPS 28; Gardner 1995, J. Audio Eng. Soc. 43(3) for the zero-latency split):
+///   μ_n = ½dt K_0 ẋ_n + Σ_{j=1}^{L−1} w_j ẋ_{n−j}  +  Σ_{q=1}^{P} Σ_{t=0}^{L−1} w_{qL+t} ẋ_{n−qL−t},
+/// w_j = dt K_j (½ dt K_N at j = N, 0 beyond). The first sum (the head, L − 1 lags) is direct,
+/// every step, as DirectConvolution; the second (the tail, lags L … N) uses only velocities of
+/// completed blocks, so it is formed once per block for the block's L outputs: the real FFT of
+/// size 2L of the last two input blocks per DOF, kept in a ring of the P latest spectra X_b,
+/// gives Y_c(k) = Σ_q H_q(k) X_{c−q}(k) (H_q the spectra of the n × n kernel partitions,
+/// zero-padded to 2L), whose inverse FFT's last L samples are the tail of block c's steps.
+/// Per step that is n²(L − 1) multiply-adds of the head plus, amortised, n²·P·(L + 1)/L complex
+/// multiply-adds and 2n FFTs of 2L points per L steps, against n²·N for the direct sum; and the
+/// spectra are read once per block, not the whole window every step (the direct sum is bound
+/// by memory bandwidth once n²N doubles leave the cache). L is chosen by default_block().
+/// Equal to DirectConvolution to round-off (the FFT's ≈ 1e-16·log₂(2L) relative to the tail's
+/// magnitude). Measured (tests/timedomain/test_memory.cpp, a coupled 2 × 2 kernel, 1200 steps,
+/// L = 4 … 256): max|Δμ|/max|μ| ≤ 2.1e-15; a checkpoint mid-block resumes bit for bit. Cost per
+/// step: below (kPartitionedMinSteps) and docs/performance.md. FFT: Eigen's (unsupported/Eigen/FFT, its
+/// default kissfft back end, part of Debian's libeigen3-dev).
+class PartitionedConvolution final : public RadiationMemory {
+ public:
+  /// block = 0: default_block(N). Throws std::invalid_argument when the kernels have fewer
+  /// than 2 samples or the block is not a power of two ≥ 2.
+  explicit PartitionedConvolution(const RetardationKernels& kernels, int block = 0);
+  PartitionedConvolution(const PartitionedConvolution& other);
+  PartitionedConvolution& operator=(const PartitionedConvolution&) = delete;
+  ~PartitionedConvolution() override;
+  std::unique_ptr<RadiationMemory> clone() const override { return std::make_unique<PartitionedConvolution>(*this); }
+
+  int n_dofs() const override { return n_; }
+  double time_step() const override { return dt_; }
+  const Eigen::MatrixXd& instantaneous_gain() const override { return gain_; }
+  const Eigen::VectorXd& history() const override { return history_; }
+  void push(const Eigen::Ref<const Eigen::VectorXd>& velocity) override;
+  void reset() override;
+  /// The step count, the two input blocks, the ring of input spectra and the current
+  /// block's tail (bit for bit).
+  void save_state(std::vector<double>& out) const override;
+  void load_state(std::span<const double>& in) override;
+  int window_steps() const { return N_; }   ///< N: the memory in steps
+  int block() const { return L_; }          ///< L
+  int partitions() const { return P_; }     ///< P: tail partitions of L lags each
+  /// The power of two nearest 2√N (which minimises the per-step count above), at least 4.
+  static int default_block(int window_steps);
+
+ private:
+  void update_history();
+  void end_of_block();
+
+  struct Fft;                          // Eigen's FFT object (kept out of this header)
+  std::unique_ptr<Fft> fft_;
+  int n_ = 0, N_ = 0, L_ = 0, P_ = 0;
+  long long count_ = 0;                // velocities pushed
+  int ring_head_ = 0;                  // newest spectrum at slot ring_head_ (and + P)
+  double dt_ = 0.0;
+  Eigen::MatrixXd gain_;               // ½ dt K_0
+  Eigen::MatrixXd head_weights_;       // n × n(L − 1): [w_{L−1}, …, w_1] (oldest lag first)
+  Eigen::MatrixXd input_;              // n × 2L: the previous and the current block
+  std::vector<Eigen::MatrixXcd> H_;    // per bin k (L + 1): n × nP, [H_1(k) … H_P(k)]/(2L)
+  Eigen::MatrixXcd ring_;              // n·2P × (L + 1): the spectra, slot-major, doubled
+  Eigen::MatrixXd tail_;               // n × L: the tail of the current block's steps
+  Eigen::MatrixXcd spectra_;           // n × (L + 1): Y_c (scratch of end_of_block)
+  Eigen::VectorXd history_;
+};
+
+/// The memory `radiation: convolution` uses: PartitionedConvolution when the window is at
+/// least kPartitionedMinSteps steps, else DirectConvolution. Measured (bench_timedomain, 12 × 12
+/// dense kernels, one core, 2026-12-25, load ≈ 3): 100 steps 1.14 µs against 1.94; 1200 steps
+/// (60 s at 0.05 s) 3.18 against 26.1; 8000 steps (400 s) 8.8 against 167 (the direct sum's
+/// 9 MB of weights no longer fit the cache). Below 100 steps it is not measured: direct.
+inline constexpr int kPartitionedMinSteps = 100;
+std::unique_ptr<RadiationMemory> make_convolution(const RetardationKernels& kernels);
+
 }  // namespace abreast::timedomain

@@ -423,7 +423,8 @@ FloatingReport add_floating_bodies(const hydro::Database& db, const std::vector<
     for (const auto& w : rep.kernels.warnings) rep.warnings.push_back("K(t): " + w);
     std::unique_ptr<RadiationMemory> memory;
     if (options.radiation == RadiationMethod::convolution) {
-      memory = std::make_unique<DirectConvolution>(rep.kernels);
+      memory = make_convolution(rep.kernels);  // direct or partitioned: the same sum (convolution.hpp)
+      if (const auto* p = dynamic_cast<const PartitionedConvolution*>(memory.get())) rep.convolution_block = p->block();
     } else {
       rep.fit = fit_state_space(rep.kernels, options.state_space);
       rep.warnings.insert(rep.warnings.end(), rep.fit->warnings.begin(), rep.fit->warnings.end());  // "state space: …"

@@ -134,6 +134,7 @@ struct FloatingReport {
   Eigen::MatrixXd added_mass_infinite;       ///< the A∞ used (n × n)
   double added_mass_asymmetry = 0.0;         ///< ρ(M_s⁻¹ A_a): spectral radius of the antisymmetric part's gain
   RetardationKernels kernels;                ///< K(t) (empty with radiation none)
+  int convolution_block = 0;                 ///< L of the partitioned convolution; 0: direct (or no convolution)
   std::optional<StateSpaceFit> fit;          ///< with state_space
   double band_lo = 0.0, band_hi = 0.0;       ///< rad/s: the database's finite band
   int n_components = 0;                      ///< all directions

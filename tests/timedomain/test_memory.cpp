@@ -14,9 +14,12 @@
 #include <numbers>
 #include <random>
 #include <stdexcept>
+#include <span>
 #include <string>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
+#include <fmt/format.h>
 
 #include "timedomain/analytic_kernel.hpp"
 #include "timedomain/convolution.hpp"
@@ -293,10 +296,85 @@ TEST(MemoryForce, TwoBodyCouplingBlocksAreKept) {
   }
 }
 
+// The partitioned convolution is the direct one's sum regrouped (convolution.hpp): the same
+// μ_n to round-off. A coupled 2 × 2 analytic kernel, 60 s = 1200 steps, a broadband velocity
+// (three incommensurate sines and a ramp), 2.5 windows, at blocks 4 … 256 (the default 64;
+// 1200 is no multiple of 128 or 256, so the last partition is part-filled). Tolerance 1e-12
+// of max|μ|: each tail entry is a sum of ≈ N products through two FFTs of 2L points, whose
+// rounding is ≈ 1e-16·log₂(2L) relative each (Higham 2002, §24.1); measured ≤ 2.1e-15.
+TEST(MemoryForce, PartitionedConvolutionEqualsDirectConvolution) {
+  const auto k = kernels_of(two_mode_kernel());
+  td::DirectConvolution dc(k);
+  EXPECT_EQ(td::PartitionedConvolution::default_block(1200), 64);
+  auto velocity = [](double t) {
+    Eigen::VectorXd v(2);
+    v << 0.4 * std::sin(0.71 * t) + 0.2 * std::sin(2.3 * t + 1) + 0.01 * t, 0.3 * std::cos(1.37 * t) - 0.1 * std::sin(5.1 * t);
+    return v;
+  };
+  std::vector<Eigen::VectorXd> ref;
+  double scale = 0;
+  const int steps = 3000;
+  run(dc, steps, velocity, [&](int, const Eigen::VectorXd&, const Eigen::VectorXd& mu) {
+    ref.push_back(mu);
+    scale = std::max(scale, mu.cwiseAbs().maxCoeff());
+  });
+  for (int L : {4, 16, 64, 128, 256}) {
+    td::PartitionedConvolution pc(k, L);
+    EXPECT_EQ(pc.partitions(), 1200 / L);
+    double worst = 0;
+    run(pc, steps, velocity, [&](int n, const Eigen::VectorXd&, const Eigen::VectorXd& mu) {
+      worst = std::max(worst, (mu - ref[static_cast<std::size_t>(n)]).cwiseAbs().maxCoeff());
+    });
+    EXPECT_LT(worst / scale, 1e-12) << "block " << L;
+    RecordProperty("partitioned_rel_error_L" + std::to_string(L), fmt::format("{:.2e}", worst / scale));
+  }
+  EXPECT_EQ(dynamic_cast<td::PartitionedConvolution*>(td::make_convolution(k).get()) != nullptr, true);
+  EXPECT_EQ(dynamic_cast<td::DirectConvolution*>(td::make_convolution(kernels_of(two_mode_kernel(), 4.0)).get()) != nullptr,
+            true);  // 80 steps: below kPartitionedMinSteps
+  EXPECT_EQ(dynamic_cast<td::PartitionedConvolution*>(td::make_convolution(kernels_of(two_mode_kernel(), 10.0)).get()) != nullptr,
+            true);  // 200 steps ≥ kPartitionedMinSteps
+}
+
+// A checkpoint in the middle of a block (and a copy made there) continues bit for bit.
+TEST(MemoryForce, PartitionedConvolutionResumesBitForBit) {
+  const auto k = kernels_of(two_mode_kernel(), 20.0);
+  auto velocity = [](double t) {
+    Eigen::VectorXd v(2);
+    v << std::sin(0.9 * t), 0.5 * std::cos(2.1 * t);
+    return v;
+  };
+  td::PartitionedConvolution whole(k, 16), first(k, 16);
+  std::vector<Eigen::VectorXd> ref;
+  run(whole, 1000, velocity, [&](int, const Eigen::VectorXd&, const Eigen::VectorXd& mu) { ref.push_back(mu); });
+  const int cut = 16 * 20 + 7;
+  run(first, cut, velocity, [](int, const Eigen::VectorXd&, const Eigen::VectorXd&) {});
+  std::vector<double> saved;
+  first.save_state(saved);
+  td::PartitionedConvolution resumed(k, 16);
+  std::span<const double> in(saved);
+  resumed.load_state(in);
+  EXPECT_TRUE(in.empty());
+  auto copy = first.clone();
+  Eigen::VectorXd mu(2), mu_copy(2);
+  for (int n = cut; n < 1000; ++n) {
+    const Eigen::VectorXd v = velocity(n * kDt);
+    resumed.force(v, mu);
+    copy->force(v, mu_copy);
+    ASSERT_EQ(mu, ref[static_cast<std::size_t>(n)]) << "step " << n;
+    ASSERT_EQ(mu_copy, ref[static_cast<std::size_t>(n)]) << "step " << n;
+    resumed.push(v);
+    copy->push(v);
+  }
+  std::vector<double> shortened(saved.begin(), saved.end() - 1);
+  std::span<const double> short_in(shortened);
+  EXPECT_THROW(resumed.load_state(short_in), std::invalid_argument);
+}
+
 // Nothing allocates in a step (force and push), either method.
 TEST(MemoryForce, StepsDoNotAllocate) {
   const auto k = kernels_of(two_mode_kernel(), 20.0);
   td::DirectConvolution dc(k);
+  td::PartitionedConvolution pc(k, 16);
   td::StateSpaceMemory ss(td::fit_state_space(k), kDt);
   Eigen::VectorXd v = Eigen::VectorXd::Constant(2, 0.3), mu(2);
   g_allocations = 0;
@@ -304,6 +382,8 @@ TEST(MemoryForce, StepsDoNotAllocate) {
   for (int n = 0; n < 100; ++n) {
     dc.force(v, mu);
     dc.push(v);
+    pc.force(v, mu);
+    pc.push(v);
     ss.force(v, mu);
     ss.push(v);
   }
@@ -324,6 +404,10 @@ TEST(MemoryForce, BadInputThrowsWithAClearMessage) {
   one.time_step = 0.1;
   one.K = {Eigen::MatrixXd::Identity(2, 2)};
   EXPECT_NE(msg([&] { td::DirectConvolution d(one); }).find("1 kernel samples, expected ≥ 2"), std::string::npos);
+  EXPECT_NE(msg([&] { td::PartitionedConvolution d(one); }).find("1 kernel samples, expected ≥ 2"), std::string::npos);
+  EXPECT_NE(msg([&] { td::PartitionedConvolution d(kernels_of(two_mode_kernel(), 5.0), 12); })
+                .find("block 12, expected a power of two ≥ 2"),
+            std::string::npos);
   EXPECT_NE(msg([&] { td::fit_state_space(one); }).find("expected ≥ 8"), std::string::npos);
   const auto k = kernels_of(two_mode_kernel(), 5.0);
   td::StateSpaceOptions o;
