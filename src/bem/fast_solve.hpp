@@ -62,8 +62,9 @@
 // λ/8 at the top frequency): mixed ≤ 1.5e-10; reuse over the whole 100-frequency sweep at
 // N = 2,016 2.29 iterations and 0.06 LUs a frequency, error ≤ 3.1e-8 (16 frequencies
 // checked); at N = 7,977 4.57 iterations (5.0 with the residual at tolerance/10) and 0.06 LUs
-// a frequency, error ≤ 2.3e-8 (7 checked), 591 s CPU for the sweep on the loaded 2 cores
-// (docs/performance_bem.md, "The afternoon pass": where the time goes, what was tried).
+// a frequency, error ≤ 2.3e-8 (7 checked); the whole sweep 269 s wall on the idle 2 cores
+// (2.69 s a frequency: assembly 0.54, LU 0.37, solves 1.77), against 10.7 s a frequency for
+// the dense LU (docs/performance_bem.md: where the time goes, what was tried).
 // Depends on: linalg (LAPACK/BLAS), solver.hpp's option types.
 #pragma once
 
