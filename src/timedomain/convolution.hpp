@@ -12,8 +12,10 @@
 // checkpoint and back, bit for bit. Trapezoid error O(dt²). Measured
 // (tests/timedomain/test_memory.cpp, analytic kernel, dt = 0.05 s, T = 60 s): the steady
 // force of a harmonic velocity within 0.18 % of Re{[B − iω(A − A∞)] V e^{−iωt}} at six ω;
-// 24 µs per 12 × 12 step with a 60 s window (docs/performance.md).
-// Depends on: kernels.hpp, Eigen.
+// 24 µs per 12 × 12 step with a 60 s window (docs/performance.md). PartitionedConvolution
+// below is the same sum by FFT blocks (3.05 µs there), what `radiation: convolution` runs
+// from kPartitionedMinSteps on (make_convolution).
+// Depends on: kernels.hpp, Eigen (and, in the .cpp, Eigen's unsupported FFT module).
 #pragma once
 
 #include <cstddef>
@@ -93,7 +95,8 @@ class DirectConvolution final : public RadiationMemory {
 
 /// The same trapezoidal convolution as DirectConvolution, the window split into blocks of L
 /// steps (uniformly partitioned overlap-save; Stockham 1966, "High-speed convolution and
-/// correlation", AFIPS 28; Gardner 1995, J. Audio Eng. Soc. 43(3) for the zero-latency split):
+/// correlation", AFIPS 28; Gardner 1995, J. Audio Eng. Soc. 43(3) for the zero-latency split;
+/// docs/theory_timedomain.md §5):
 ///   μ_n = ½dt K_0 ẋ_n + Σ_{j=1}^{L−1} w_j ẋ_{n−j}  +  Σ_{q=1}^{P} Σ_{t=0}^{L−1} w_{qL+t} ẋ_{n−qL−t},
 /// w_j = dt K_j (½ dt K_N at j = N, 0 beyond). The first sum (the head, L − 1 lags) is direct,
 /// every step, as DirectConvolution; the second (the tail, lags L … N) uses only velocities of
