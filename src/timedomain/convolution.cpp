@@ -83,7 +83,12 @@ struct PartitionedConvolution::Fft {
   std::vector<std::complex<double>> spectrum;   // L + 1 bins
   void forward() { fft.fwd(spectrum.data(), real.data(), static_cast<Eigen::Index>(real.size())); }
   void inverse() { fft.inv(real.data(), spectrum.data(), static_cast<Eigen::Index>(real.size())); }
+  int block() const { return static_cast<int>(spectrum.size()) - 1; }
 };
+
+PartitionedConvolution::FftHandle::FftHandle(int block) : fft(std::make_unique<Fft>(block)) {}
+PartitionedConvolution::FftHandle::FftHandle(const FftHandle& other) : fft(std::make_unique<Fft>(other->block())) {}
+PartitionedConvolution::FftHandle::~FftHandle() = default;
 
 int PartitionedConvolution::default_block(int window_steps) {
   const double target = 2.0 * std::sqrt(std::max(1, window_steps));
@@ -102,7 +107,7 @@ PartitionedConvolution::PartitionedConvolution(const RetardationKernels& k, int 
   if (L_ < 2 || (L_ & (L_ - 1)) != 0)
     throw std::invalid_argument(fmt::format("timedomain: convolution block {}, expected a power of two ≥ 2", L_));
   P_ = N_ / L_;
-  fft_ = std::make_unique<Fft>(L_);
+  fft_ = FftHandle(L_);
   const auto n = static_cast<Eigen::Index>(n_);
   auto w = [&](int j) -> Eigen::MatrixXd {  // the trapezoid's weight of lag j
     if (j > N_) return Eigen::MatrixXd::Zero(n, n);
@@ -133,13 +138,6 @@ PartitionedConvolution::PartitionedConvolution(const RetardationKernels& k, int 
   spectra_ = Eigen::MatrixXcd::Zero(n, L_ + 1);
   history_ = Eigen::VectorXd::Zero(n);
 }
-
-PartitionedConvolution::PartitionedConvolution(const PartitionedConvolution& o)
-    : fft_(std::make_unique<Fft>(o.L_)), n_(o.n_), N_(o.N_), L_(o.L_), P_(o.P_), count_(o.count_),
-      ring_head_(o.ring_head_), dt_(o.dt_), gain_(o.gain_), head_weights_(o.head_weights_), input_(o.input_),
-      H_(o.H_), ring_(o.ring_), tail_(o.tail_), spectra_(o.spectra_), history_(o.history_) {}
-
-PartitionedConvolution::~PartitionedConvolution() = default;
 
 void PartitionedConvolution::update_history() {
   const auto r = static_cast<Eigen::Index>(count_ % L_);

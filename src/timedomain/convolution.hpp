@@ -118,9 +118,6 @@ class PartitionedConvolution final : public RadiationMemory {
   /// block = 0: default_block(N). Throws std::invalid_argument when the kernels have fewer
   /// than 2 samples or the block is not a power of two ≥ 2.
   explicit PartitionedConvolution(const RetardationKernels& kernels, int block = 0);
-  PartitionedConvolution(const PartitionedConvolution& other);
-  PartitionedConvolution& operator=(const PartitionedConvolution&) = delete;
-  ~PartitionedConvolution() override;
   std::unique_ptr<RadiationMemory> clone() const override { return std::make_unique<PartitionedConvolution>(*this); }
 
   int n_dofs() const override { return n_; }
@@ -143,8 +140,17 @@ class PartitionedConvolution final : public RadiationMemory {
   void update_history();
   void end_of_block();
 
-  struct Fft;                          // Eigen's FFT object (kept out of this header)
-  std::unique_ptr<Fft> fft_;
+  struct Fft;                          // Eigen's FFT object and its scratch (kept out of this header)
+  struct FftHandle {                   // a copy gets a fresh one: plans and scratch hold nothing of the run
+    std::unique_ptr<Fft> fft;
+    explicit FftHandle(int block);
+    FftHandle(const FftHandle& other);
+    FftHandle(FftHandle&&) noexcept = default;
+    FftHandle& operator=(FftHandle&&) noexcept = default;
+    ~FftHandle();
+    Fft* operator->() const { return fft.get(); }
+  };
+  FftHandle fft_{2};
   int n_ = 0, N_ = 0, L_ = 0, P_ = 0;
   long long count_ = 0;                // velocities pushed
   int ring_head_ = 0;                  // newest spectrum at slot ring_head_ (and + P)
